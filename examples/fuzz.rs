@@ -1,137 +1,23 @@
 //! A seeded mutation fuzzer for the readers and methods, on the stable toolchain (no
-//! cargo-fuzz): start from the corpus in `fuzz/corpus/TARGET/`, mutate (flip, replace,
-//! insert, delete, duplicate, splice with another entry, insert a token the format cares
-//! about), run the target, and keep every input that panics in `fuzz/crashes/TARGET/` and
-//! every input that takes more than two seconds in `fuzz/slow/TARGET/`.
+//! cargo-fuzz): start from the corpus in `fuzz/corpus/TARGET/`, mutate it (bytes, or the
+//! format's structure: see `fuzz/mutate.rs`), run the target, and keep every input that panics in `fuzz/crashes/TARGET/` and
+//! every input that takes more than two seconds in `fuzz/slow/TARGET/`. The input being
+//! run is in `fuzz/last-TARGET`, for `fuzz/run.sh` to keep when the process dies (out of
+//! memory under its limit, or stopped as hung).
 //!
-//! `cargo run --release --example fuzz --features raster,mesh -- TARGET [SECONDS] [SEED]`
+//! `cargo run --release --example fuzz --features raster,mesh,gis -- TARGET [SECONDS] [SEED]`
 //! (default ten minutes, seed 1); `fuzz/run.sh` runs every target. The kept corpus and
 //! crashes are replayed by `tests/fuzz_corpus.rs` in `cargo test`.
 
+#[path = "../fuzz/mutate.rs"]
+mod mutate;
 #[path = "../fuzz/targets.rs"]
 mod targets;
 
+use mutate::Rng;
+
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-/// Tokens worth inserting: numbers at the edges, structure of the formats.
-const TOKENS: &[&[u8]] = &[
-    b"nan",
-    b"inf",
-    b"-0",
-    b"1e308",
-    b"1e-320",
-    b"18446744073709551615",
-    b"4294967296",
-    b"-1",
-    b"0",
-    b"\n",
-    b",",
-    b" ",
-    b"#",
-    b"[",
-    b"]",
-    b"{",
-    b"}",
-    b"\"",
-    b":",
-    b"null",
-    b"\"type\":",
-    b"\"coordinates\":",
-    b"\"Feature\"",
-    b"\"FeatureCollection\"",
-    b"v ",
-    b"f ",
-    b"p ",
-    b"l ",
-    b"o ",
-    b"/",
-    b"\"count\":",
-    b"\"byteLength\":",
-    b"\"uri\":",
-    b"%2E%2E%2F",
-    b"\"children\":",
-    b"\"sparse\":",
-    b"\"matrix\":",
-    b"M",
-    b"L",
-    b"C",
-    b"Q",
-    b"A",
-    b"Z",
-    b"<path d=\"",
-    b"\"/>",
-    b"IHDR",
-    b"IDAT",
-    b"\xff\xd8\xff",
-    b"\x00\x00\x00\x00",
-];
-
-/// xorshift64*: small, seeded, reproducible.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
-
-fn mutate(input: &[u8], corpus: &[Vec<u8>], rng: &mut Rng) -> Vec<u8> {
-    let mut out = input.to_vec();
-    for _ in 0..1 + rng.below(4) {
-        let n = out.len();
-        match rng.below(7) {
-            0 if n > 0 => {
-                let i = rng.below(n);
-                out[i] ^= 1 << rng.below(8);
-            }
-            1 if n > 0 => {
-                let i = rng.below(n);
-                out[i] = [0u8, 0xff, b'\n', b'-', b'9', b'.', b'e', b'0'][rng.below(8)];
-            }
-            2 => {
-                let token = TOKENS[rng.below(TOKENS.len())];
-                let at = rng.below(n + 1);
-                out.splice(at..at, token.iter().copied());
-            }
-            3 if n > 0 => {
-                let from = rng.below(n);
-                let to = (from + 1 + rng.below(64)).min(n);
-                out.drain(from..to);
-            }
-            4 if n > 0 => {
-                let from = rng.below(n);
-                let to = (from + 1 + rng.below(256)).min(n);
-                let piece = out[from..to].to_vec();
-                let at = rng.below(n + 1);
-                out.splice(at..at, piece);
-            }
-            5 if !corpus.is_empty() => {
-                let other = &corpus[rng.below(corpus.len())];
-                if !other.is_empty() {
-                    let from = rng.below(other.len());
-                    let to = (from + 1 + rng.below(512)).min(other.len());
-                    let at = rng.below(n + 1);
-                    out.splice(at..at, other[from..to].iter().copied());
-                }
-            }
-            _ => {
-                let at = rng.below(n + 1);
-                let byte = rng.next() as u8;
-                out.insert(at, byte);
-            }
-        }
-    }
-    out.truncate(1 << 20);
-    out
-}
 
 fn load(dir: &Path) -> Vec<Vec<u8>> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -171,13 +57,18 @@ fn main() {
         eprintln!("fuzz: no corpus in fuzz/corpus/{target}");
         std::process::exit(2);
     }
-    std::panic::set_hook(Box::new(|_| {})); // findings are reported below, once each
+    // Where each panic happened, on standard error (the finding itself is reported below).
+    std::panic::set_hook(Box::new(|info| eprintln!("panic: {info}")));
     let mut rng = Rng(seed.max(1).wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+    let last = root.join(format!("last-{target}"));
     let end = Instant::now() + Duration::from_secs(seconds);
     let (mut runs, mut crashes, mut slow) = (0u64, 0u64, 0u64);
     while Instant::now() < end {
         let base = &corpus[rng.below(corpus.len())];
-        let input = mutate(base, &corpus, &mut rng);
+        let input = mutate::mutate(target, base, &corpus, &mut rng);
+        // Kept until the next input: if this one aborts the process (memory), the script
+        // finds it here.
+        std::fs::write(&last, &input).expect("the last input written");
         let start = Instant::now();
         let result = std::panic::catch_unwind(|| targets::run(target, &input));
         runs += 1;

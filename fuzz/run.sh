@@ -1,14 +1,33 @@
 #!/usr/bin/env bash
-# Fuzz every target for SECONDS each (default 600, ten minutes), seed SEED (default 1).
-# Findings go to fuzz/crashes/TARGET/ and fuzz/slow/TARGET/; the exit status is non-zero
-# if any target found one. Not part of `cargo test` (which replays the kept files).
+# Fuzz every target (or the ones named after the options) for SECONDS each (default 600,
+# ten minutes), seed SEED (default 1), JOBS targets at a time (default 1), at the lowest
+# priority, each under a 4 GiB memory limit.
+#   fuzz/run.sh [SECONDS [SEED [JOBS]]] [TARGET...]
+# Findings go to fuzz/crashes/TARGET/ and fuzz/slow/TARGET/ (an input that panics, takes
+# more than two seconds, aborts the process or hangs it past SECONDS + 60); the exit status
+# is non-zero if any target found one. Not part of `cargo test` (which replays the kept files).
 set -u
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 seed=${2:-1}
-cargo build --release --example fuzz --features raster,mesh || exit 2
-status=0
-for target in text geojson obj gltf image svg methods; do
-    target/release/examples/fuzz "$target" "$seconds" "$seed" || status=1
-done
-exit $status
+jobs=${3:-1}
+shift $(($# < 3 ? $# : 3))
+targets=${*:-text geojson wkt obj gltf image las shapefile svg methods}
+nice -n 19 cargo build --release --example fuzz --features raster,mesh,gis || exit 2
+one() {
+    target=$1
+    (ulimit -v 4194304; exec nice -n 19 timeout $((seconds + 60)) \
+        target/release/examples/fuzz "$target" "$seconds" "$seed")
+    code=$?
+    if [ "$code" -gt 1 ] && [ -f "fuzz/last-$target" ]; then
+        mkdir -p "fuzz/crashes/$target"
+        kept="fuzz/crashes/$target/died-$code-$(cksum < "fuzz/last-$target" | cut -d' ' -f1)"
+        cp "fuzz/last-$target" "$kept"
+        echo "fuzz $target: the process died (status $code) on $kept"
+    fi
+    rm -f "fuzz/last-$target"
+    [ "$code" -eq 0 ]
+}
+export -f one
+export seconds seed
+printf '%s\n' $targets | xargs -P "$jobs" -I{} bash -c 'one {}'

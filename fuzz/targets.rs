@@ -7,12 +7,24 @@
 use outliner::delaunay::Triangulation;
 use outliner::io::budget::PointBudget;
 use outliner::io::input::{self, InputFormat, InputOptions};
+use outliner::io::raster::{Foreground, ImageOptions, PixelMode, Threshold};
 use outliner::reconstruct::alpha::{AlphaFiltration, AlphaOptions};
 use outliner::reconstruct::{chi, crust, nn_crust};
 use outliner::synth::sample::{CurveSampling, sample_curves};
 
 /// The targets, by name: the folder of each one's corpus.
-pub const TARGETS: &[&str] = &["text", "geojson", "obj", "gltf", "image", "svg", "methods"];
+pub const TARGETS: &[&str] = &[
+    "text",
+    "geojson",
+    "wkt",
+    "obj",
+    "gltf",
+    "image",
+    "las",
+    "shapefile",
+    "svg",
+    "methods",
+];
 
 /// A budget small enough that no input takes more than a moment.
 const BUDGET: u64 = 200_000;
@@ -31,13 +43,7 @@ fn read(format: &str, bytes: &[u8]) {
         "image" => InputFormat::Image,
         other => other.parse().expect("a target names a format"),
     };
-    let options = InputOptions::default()
-        .with_format(format)
-        .with_budget(PointBudget::new(BUDGET));
-    let options = InputOptions {
-        image: options.image.with_max_points(BUDGET),
-        ..options
-    };
+    let options = options_for(format, bytes);
     let name = format!("fuzz.{}", format.name());
     // No folder: a glTF file's external buffers are refused, so nothing is read from disk.
     if let Ok(read) = input::read_bytes(bytes, &name, None, format, &options)
@@ -45,6 +51,52 @@ fn read(format: &str, bytes: &[u8]) {
     {
         methods(&read.points);
     }
+}
+
+/// The reading options, varied by a hash of the input (so that a kept input replays the
+/// same way): image pixel modes, foregrounds and thresholds; mesh planes and cuts.
+fn options_for(format: InputFormat, bytes: &[u8]) -> InputOptions {
+    let hash = bytes.iter().fold(0x811c_9dc5u32, |h, &b| {
+        (h ^ u32::from(b)).wrapping_mul(0x0100_0193)
+    });
+    let pick = |shift: u32, n: u32| ((hash >> shift) % n) as usize;
+    let mut options = InputOptions::default()
+        .with_format(format)
+        .with_budget(PointBudget::new(BUDGET));
+    if format == InputFormat::Image {
+        let pixels = [
+            PixelMode::Outline,
+            PixelMode::Boundary,
+            PixelMode::Fill,
+            PixelMode::Blobs,
+        ][pick(0, 4)];
+        let foreground = [Foreground::Auto, Foreground::Bright, Foreground::Dark][pick(2, 3)];
+        let threshold = [
+            Threshold::Otsu,
+            Threshold::Value(0.0),
+            Threshold::Value(128.0),
+        ][pick(4, 3)];
+        let image = ImageOptions::default()
+            .with_pixels(pixels)
+            .with_foreground(foreground)
+            .with_threshold(threshold)
+            .with_stride(1 + pick(6, 3))
+            .with_max_points(BUDGET);
+        options = options.with_image(image);
+    }
+    if format.is_mesh() {
+        match pick(8, 4) {
+            0 => options = options.with_plane("xz".parse().expect("a plane")),
+            1 => options = options.with_slice("y=1".parse().expect("a cut")),
+            2 => {
+                options = options
+                    .with_slice("z=0.5".parse().expect("a cut"))
+                    .with_spacing([1e-9, 0.1, 1e300][pick(10, 3)])
+            }
+            _ => {}
+        }
+    }
+    options
 }
 
 fn svg(bytes: &[u8]) {

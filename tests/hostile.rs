@@ -31,9 +31,19 @@ fn scratch(name: &str) -> PathBuf {
 /// Runs the binary in `dir` under the memory and time limits; fails the test on a hang, a
 /// panic or an allocation failure.
 fn run_in(dir: &Path, args: &[&str]) -> Output {
+    run_fed(dir, "exec", args)
+}
+
+/// As [`run_in`], with standard input fed by the shell command `feed` (`exec` for none).
+fn run_fed(dir: &Path, feed: &str, args: &[&str]) -> Output {
+    let feed = if feed == "exec" {
+        "exec".to_owned()
+    } else {
+        format!("{feed} |")
+    };
     let mut child = Command::new("sh")
         .arg("-c")
-        .arg(format!("ulimit -v {MEMORY_KIB} && exec \"$0\" \"$@\""))
+        .arg(format!("ulimit -v {MEMORY_KIB} && {feed} \"$0\" \"$@\""))
         .arg(BIN)
         .args(args)
         .current_dir(dir)
@@ -42,15 +52,34 @@ fn run_in(dir: &Path, args: &[&str]) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
+    // Drained while it runs: a long message must not fill the pipe and stall the run.
+    let drain = |pipe: Option<Box<dyn std::io::Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            if let Some(mut pipe) = pipe {
+                let _ = pipe.read_to_end(&mut bytes);
+            }
+            bytes
+        })
+    };
+    let stdout = drain(child.stdout.take().map(|p| Box::new(p) as _));
+    let stderr = drain(child.stderr.take().map(|p| Box::new(p) as _));
     let start = Instant::now();
-    while child.try_wait().unwrap().is_none() {
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
         if start.elapsed() > TIME_LIMIT {
             let _ = child.kill();
             panic!("{args:?} hangs (killed after {TIME_LIMIT:?})");
         }
         std::thread::sleep(Duration::from_millis(20));
-    }
-    let out = child.wait_with_output().unwrap();
+    };
+    let out = Output {
+        status,
+        stdout: stdout.join().unwrap(),
+        stderr: stderr.join().unwrap(),
+    };
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{args:?} panics: {err}");
     assert!(
@@ -235,6 +264,23 @@ fn gltf_bombs_are_refused_before_allocating() {
     )
     .unwrap();
     fails(&dir, &["hull", "sparse.gltf"], "more than the 100000000");
+    // The same inside the budget: 9·10⁷ elements would be a gigabyte of zeros (more than
+    // the memory limit) from a document of a few hundred bytes.
+    let sparse = json!([{"componentType": 5126, "count": 90_000_000u64, "type": "VEC3",
+                         "min": [0, 0, 0], "max": [1, 1, 0],
+                         "sparse": {"count": 1,
+                                    "indices": {"bufferView": 0, "componentType": 5125},
+                                    "values": {"bufferView": 0}}}]);
+    std::fs::write(
+        dir.join("sparse-in-budget.gltf"),
+        gltf_doc(sparse, json!([{"mesh": 0}])),
+    )
+    .unwrap();
+    fails(
+        &dir,
+        &["hull", "sparse-in-budget.gltf"],
+        "accessor 0: 90000000 elements without a buffer view",
+    );
 
     // Forty nodes, each the parent of the next one twice: 2⁴⁰ instances.
     let nodes: Vec<Value> = (0..40)
@@ -552,4 +598,149 @@ fn obj_errors_name_their_line_and_points_are_kept() {
     assert!(out.status.success());
     let json: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(json["input"]["points"], 4);
+}
+
+#[test]
+fn endless_standard_input_ends_with_an_error_naming_it() {
+    let dir = scratch("endless");
+    for (feed, format) in [
+        ("yes 1 2", "text"),
+        ("yes '[1,2],'", "geojson"),
+        ("cat /dev/zero", "text"),
+    ] {
+        let args = ["hull", "-", "--format", format, "--max-points", "1000"];
+        let out = run_fed(&dir, feed, &args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{feed}: {err}");
+        assert!(
+            err.starts_with("outliner: error: <stdin>: the input is longer than"),
+            "{feed}: {err}"
+        );
+        assert!(err.contains("--max-points"), "{feed}: {err}");
+    }
+    // A file that never ends is refused the same way (its size says nothing).
+    let args = [
+        "hull",
+        "/dev/zero",
+        "--format",
+        "text",
+        "--max-points",
+        "10",
+    ];
+    fails(&dir, &args, "/dev/zero: the input is longer than");
+}
+
+#[test]
+fn demo_checks_every_file_before_writing_any() {
+    let dir = scratch("demo-staged");
+    // A folder where one of the data sets goes: nothing may be written.
+    std::fs::create_dir_all(dir.join("data/curve.txt")).unwrap();
+    fails(
+        &dir,
+        &["demo", "--output-dir", "."],
+        "curve.txt: is a folder, not a file",
+    );
+    assert!(!dir.join("data/footprint.txt").exists());
+    let left: Vec<_> = std::fs::read_dir(dir.join("data")).unwrap().collect();
+    assert_eq!(left.len(), 1, "{left:?}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}
+
+/// 200 000 characters of content with control characters in the middle.
+fn hostile_content() -> String {
+    format!(
+        "{}\u{1b}[2J\u{7}\u{0}{}",
+        "x".repeat(100_000),
+        "y".repeat(100_000)
+    )
+}
+
+/// Runs `args` on a case that must fail with a short error line without raw control
+/// characters.
+fn fails_briefly(dir: &Path, name: &str, args: &[&str]) {
+    let out = run_in(dir, args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{name}: {err}");
+    assert!(err.starts_with("outliner: error: "), "{name}: {err}");
+    assert!(err.len() < 1000, "{name}: an error of {} bytes", err.len());
+    assert!(
+        !err.contains(['\u{1b}', '\u{7}', '\u{0}']),
+        "{name}: a raw control character in {err:?}"
+    );
+}
+
+#[test]
+fn every_reader_cuts_and_escapes_what_it_echoes() {
+    let dir = scratch("echoes");
+    let long = hostile_content();
+    let quoted = serde_json::to_string(&long).unwrap();
+    let x = "x".repeat(200_000);
+    let by_name = ["--x", &x[..100_000]]; // the longest argument a command line takes
+    let cases: Vec<(&str, String, &[&str])> = vec![
+        ("long-field.txt", format!("0 0\n1 {x}\n"), &[]),
+        ("long-header.txt", format!("{x} y\n0 0\n1 0\n0 1\n"), &[]),
+        ("column.txt", "x y\n0 0\n1 0\n0 1\n".to_owned(), &by_name),
+        ("type.geojson", format!("{{\"type\": {quoted}}}"), &[]),
+        (
+            "geometry.geojson",
+            format!(
+                "{{\"type\": \"Feature\", \"properties\": null, \"geometry\": {{\"type\": {quoted}, \"coordinates\": [0, 0]}}}}"
+            ),
+            &[],
+        ),
+        (
+            "feature.geojson",
+            format!("{{\"type\": \"FeatureCollection\", \"features\": [{{\"type\": {quoted}}}]}}"),
+            &[],
+        ),
+        (
+            "coordinate.geojson",
+            format!("{{\"type\": \"MultiPoint\", \"coordinates\": [[0, 0], [{quoted}, 1]]}}"),
+            &[],
+        ),
+        (
+            "word.wkt",
+            format!("POINT (0 0)\n{long} (1 2)\n"),
+            &["--format", "wkt"],
+        ),
+        (
+            "number.wkt",
+            format!("MULTIPOINT ((0 0), (1 {long}))"),
+            &["--format", "wkt"],
+        ),
+        (
+            "huge.wkt",
+            format!("POINT (0 1{}e999)", "1".repeat(200_000)),
+            &["--format", "wkt"],
+        ),
+        (
+            "index.obj",
+            format!("v 0 0 0\nf 1 {long} 1\n"),
+            &["--format", "obj"],
+        ),
+        (
+            "vertex.obj",
+            format!("v 0 0 0\nv 1 {long} 0\n"),
+            &["--format", "obj"],
+        ),
+        ("uri.gltf", gltf_reading(&format!("{long}.bin"), 36), &[]),
+        ("text.las", format!("LASF{long}"), &["--format", "las"]),
+        (
+            "text.shp",
+            format!("{long}{long}"),
+            &["--format", "shapefile"],
+        ),
+    ];
+    for (name, content, extra) in &cases {
+        std::fs::write(dir.join(name), content).unwrap();
+        let mut args = vec!["hull", name];
+        args.extend_from_slice(extra);
+        fails_briefly(&dir, name, &args);
+    }
+    // SVG, read by `sample`: long path data (XML itself refuses raw control characters).
+    for (name, d) in [("d.svg", format!("M 0 0 L 1 {x}")), ("e.svg", long)] {
+        let svg = format!("<svg><path d=\"{d}\"/></svg>");
+        std::fs::write(dir.join(name), svg).unwrap();
+        fails_briefly(&dir, name, &["sample", "--svg", name]);
+    }
 }

@@ -4,6 +4,7 @@
 //! The data sets are compiled into the binary and written to `DIR/data/` first, so the
 //! demo runs from any directory and the inputs lie next to the results.
 
+use super::atomic::{Staged, check_outputs};
 use super::error::CliError;
 use super::{Cli, DemoArgs, execute};
 use clap::Parser;
@@ -112,23 +113,30 @@ pub fn run(args: &DemoArgs, quiet: bool) -> Result<(), CliError> {
     let dir = &args.output_dir;
     let data = dir.join("data");
     std::fs::create_dir_all(&data).map_err(|error| write_error(&data, error))?;
-    for (name, bytes) in DATA {
-        let path = data.join(name);
-        std::fs::write(&path, bytes).map_err(|error| write_error(&path, error))?;
+    // Every file the demo writes is checked before any is written, and the data sets are
+    // staged and renamed together (each run's results are staged by the run itself).
+    let inputs: Vec<_> = DATA.iter().map(|(name, _)| data.join(name)).collect();
+    let results: Vec<Vec<_>> = RUNS.iter().map(|run| outputs_of(dir, run)).collect();
+    let every: Vec<&Path> = inputs
+        .iter()
+        .chain(results.iter().flatten())
+        .map(|p| p.as_path())
+        .collect();
+    check_outputs(&[], &every)?;
+    let mut staged = Staged::default();
+    for ((_, bytes), path) in DATA.iter().zip(&inputs) {
+        staged.write(path, |w| w.write_all(bytes))?;
     }
+    staged.commit()?;
     let stdout = std::io::stdout();
     let mut stdout = stdout.lock();
-    for run in RUNS {
+    for (run, outputs) in RUNS.iter().zip(&results) {
         let input = data.join(run.input);
-        let json = dir.join(format!("{}.json", run.stem));
+        let json = &outputs[1];
         let mut argv: Vec<String> = vec!["outliner".into(), "--quiet".into()];
         argv.extend(run.command.iter().map(|s| s.to_string()));
         argv.push(input.display().to_string());
-        let mut outputs = vec![dir.join(format!("{}.png", run.stem)), json.clone()];
-        if run.geometry {
-            outputs.push(dir.join(format!("{}.geojson", run.stem)));
-        }
-        for output in &outputs {
+        for output in outputs {
             argv.extend(["-o".to_string(), output.display().to_string()]);
         }
         let cli = Cli::try_parse_from(&argv).map_err(|e| CliError::Usage(format!("demo: {e}")))?;
@@ -140,12 +148,25 @@ pub fn run(args: &DemoArgs, quiet: bool) -> Result<(), CliError> {
                 stdout,
                 "{}\n    {}  [{shell}]",
                 shown.join(", "),
-                summary(&json)?
+                summary(json)?
             )
             .map_err(CliError::stdout)?;
         }
     }
     Ok(())
+}
+
+/// The files `run` writes in `dir`: its picture, its JSON, and its GeoJSON when it has
+/// polygons or curves.
+fn outputs_of(dir: &Path, run: &Run) -> Vec<std::path::PathBuf> {
+    let mut outputs = vec![
+        dir.join(format!("{}.png", run.stem)),
+        dir.join(format!("{}.json", run.stem)),
+    ];
+    if run.geometry {
+        outputs.push(dir.join(format!("{}.geojson", run.stem)));
+    }
+    outputs
 }
 
 /// A line on a result, read back from its JSON.

@@ -54,7 +54,14 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
     } else {
         path.display().to_string()
     };
-    let bytes = read_bytes(path, &shown, stdin)?;
+    let budget = args
+        .max_points
+        .map_or_else(PointBudget::default, PointBudget::new);
+    let bytes = if stdin {
+        input::read_within(std::io::stdin().lock(), &shown, budget)
+    } else {
+        input::read_file_within(path, &shown, budget)
+    }?;
     let file = (!stdin).then_some(path);
     let blank = bytes.iter().all(u8::is_ascii_whitespace);
     let format = match given_format(args) {
@@ -110,9 +117,6 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
             "{shown}: --stride applies to --pixels fill, not {pixels}"
         )));
     }
-    let budget = args
-        .max_points
-        .map_or_else(PointBudget::default, PointBudget::new);
     let mut image = ImageOptions::default()
         .with_max_points(budget.max())
         .with_threshold(args.threshold.unwrap_or_default())
@@ -145,22 +149,4 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
         progress::warn(&format!("{shown}: {warning}"));
     }
     Ok((read, format))
-}
-
-/// The bytes of the file at `path`, or of standard input to its end.
-fn read_bytes(path: &std::path::Path, shown: &str, stdin: bool) -> Result<Vec<u8>, CliError> {
-    use std::io::Read;
-    let mut bytes = Vec::new();
-    let read = if stdin {
-        std::io::stdin().lock().read_to_end(&mut bytes).map(|_| ())
-    } else {
-        std::fs::read(path).map(|b| bytes = b)
-    };
-    read.map_err(|error| {
-        CliError::from(input::InputError::Io {
-            input: shown.to_owned(),
-            error,
-        })
-    })?;
-    Ok(bytes)
 }

@@ -4,6 +4,8 @@ use super::SampleArgs;
 use super::atomic::{Staged, check_outputs};
 use super::error::CliError;
 use super::targets::extension;
+use outliner::io::budget::PointBudget;
+use outliner::io::input::read_file_within;
 use outliner::io::{svg, text};
 use outliner::render::{Scene, png};
 use outliner::synth::sample::{CurveSampling, Sample, sample_curves, sample_region};
@@ -88,9 +90,11 @@ pub fn run(args: &SampleArgs, quiet: bool) -> Result<(), CliError> {
 fn shape_of(args: &SampleArgs) -> Result<Shape, CliError> {
     if let Some(path) = &args.svg {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|error| CliError::ReadFile {
+        // Bounded like every input: `--svg /dev/zero` is an error, not all the memory.
+        let bytes = read_file_within(path, &shown, PointBudget::default())?;
+        let text = String::from_utf8(bytes).map_err(|_| CliError::Svg {
             path: shown.clone(),
-            error,
+            error: outliner::synth::svg::SvgError::Xml("not UTF-8 text".into()),
         })?;
         return shape_from_svg(&shown, &text).map_err(|error| CliError::Svg { path: shown, error });
     }

@@ -17,6 +17,15 @@
 /// The default budget: 10⁸ points.
 pub const DEFAULT_MAX_POINTS: u64 = 100_000_000;
 
+/// The bytes of input each point of the budget allows, on top of [`MIN_INPUT_BYTES`]:
+/// more than any reader's record takes (a LAS point is 20–67 bytes, a text line or a
+/// GeoJSON position a few dozen), so that real data within the budget is never refused.
+pub const BYTES_PER_POINT: u64 = 128;
+
+/// The bytes of input any budget allows: a small budget still reads a file whose few
+/// points carry large properties or textures.
+pub const MIN_INPUT_BYTES: u64 = 64 << 20;
+
 /// The most points one input may give.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct PointBudget {
@@ -42,6 +51,22 @@ impl PointBudget {
     /// ```
     pub fn max(self) -> u64 {
         self.max
+    }
+
+    /// The most bytes of input read for this budget ([`MIN_INPUT_BYTES`] plus
+    /// [`BYTES_PER_POINT`] a point): an input that never ends, or is larger than any data
+    /// within the budget, is refused at this size instead of filling the memory.
+    ///
+    /// ```
+    /// use outliner::io::budget::PointBudget;
+    /// assert_eq!(PointBudget::new(0).max_bytes(), 64 << 20);
+    /// assert_eq!(PointBudget::default().max_bytes(), (64 << 20) + 128 * 100_000_000);
+    /// assert_eq!(PointBudget::new(u64::MAX).max_bytes(), u64::MAX);
+    /// ```
+    pub fn max_bytes(self) -> u64 {
+        self.max
+            .saturating_mul(BYTES_PER_POINT)
+            .saturating_add(MIN_INPUT_BYTES)
     }
 
     /// Checks that `count` points (about to be allocated for `input`) fit the budget.

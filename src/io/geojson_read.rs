@@ -37,6 +37,7 @@
 
 use super::attributes::{Attributes, Field, Values};
 use super::crs::Crs;
+use super::echo::echo;
 use crate::geometry::Point;
 use serde_json::{Map, Value};
 
@@ -274,11 +275,7 @@ fn describe(value: &Value) -> String {
         Value::Null => "null".to_owned(),
         Value::Bool(b) => b.to_string(),
         Value::Number(n) => n.to_string(),
-        Value::String(s) if s.chars().count() > 40 => {
-            let head: String = s.chars().take(40).collect();
-            format!("the string \"{head}…\"")
-        }
-        Value::String(s) => format!("the string \"{s}\""),
+        Value::String(s) => format!("the string \"{}\"", echo(s)),
         Value::Array(a) => format!("an array of {}", a.len()),
         Value::Object(_) => "an object".to_owned(),
     }
@@ -319,7 +316,7 @@ impl Reader {
                         Some(Value::String(t)) => {
                             return Err(shape(
                                 &member(&feature_path, "type"),
-                                format!("expected a Feature, found a {t}"),
+                                format!("expected a Feature, found a {}", echo(t)),
                             ));
                         }
                         _ => {}
@@ -359,7 +356,7 @@ impl Reader {
             other => {
                 return Err(shape(
                     &member(&path, "type"),
-                    format!("unknown GeoJSON type \"{other}\""),
+                    format!("unknown GeoJSON type \"{}\"", echo(other)),
                 ));
             }
         };

@@ -190,9 +190,15 @@ pub fn parse_within(
     let instances = instances(&gltf.document)?;
     check_totals(&instances, budget)?;
     let buffers = resolve_buffers(&gltf, base)?;
+    let data = Data {
+        backing: buffers
+            .iter()
+            .fold(bytes.len(), |n, b| n.saturating_add(b.len())),
+        buffers: &buffers,
+    };
     let mut mesh = Mesh::default();
     for (m, world, node) in &instances {
-        add_mesh(&mut mesh, m, world, &buffers, *node)?;
+        add_mesh(&mut mesh, m, world, &data, *node)?;
     }
     if mesh.positions.is_empty() {
         return Err(GltfError::NoPositions);
@@ -532,12 +538,20 @@ fn percent_decode(uri: &str) -> Option<String> {
     String::from_utf8(out).ok()
 }
 
+/// The bytes a document's accessors read: its buffers, and how many bytes the document
+/// holds in all (its own and its buffers'), which bounds the zeros an accessor without a
+/// buffer view may stand for.
+struct Data<'b> {
+    buffers: &'b [Vec<u8>],
+    backing: usize,
+}
+
 /// Adds the primitives of mesh `m`, transformed by `world`.
 fn add_mesh(
     mesh: &mut Mesh,
     m: &gltf::Mesh,
     world: &Matrix,
-    buffers: &[Vec<u8>],
+    data: &Data,
     node: Option<usize>,
 ) -> Result<(), GltfError> {
     for (k, primitive) in m.primitives().enumerate() {
@@ -555,10 +569,10 @@ fn add_mesh(
                 ),
             ));
         }
-        let data = read_accessor(&positions, buffers)?;
+        let elements = read_accessor(&positions, data)?;
         let first = mesh.positions.len();
         let count = positions.count();
-        mesh.positions.extend(data.chunks_exact(12).map(|c| {
+        mesh.positions.extend(elements.chunks_exact(12).map(|c| {
             let f = |i: usize| f32::from_le_bytes([c[i], c[i + 1], c[i + 2], c[i + 3]]);
             apply(world, [f(0), f(4), f(8)])
         }));
@@ -584,8 +598,7 @@ fn add_mesh(
                         ));
                     }
                 };
-                let data = read_accessor(&accessor, buffers)?;
-                let values: Vec<u32> = data
+                let values: Vec<u32> = read_accessor(&accessor, data)?
                     .chunks_exact(size)
                     .map(|c| match size {
                         1 => u32::from(c[0]),
@@ -635,14 +648,26 @@ fn add_mesh(
 }
 
 /// The elements of `accessor`, tightly packed (`count × size` bytes), with sparse
-/// substitutions applied; every range checked.
-fn read_accessor(accessor: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<Vec<u8>, GltfError> {
+/// substitutions applied; every range checked. An accessor without a buffer view stands
+/// for zeros (then its sparse values): at most as many bytes of them as the document holds,
+/// so that a few hundred bytes cannot ask for gigabytes.
+fn read_accessor(accessor: &gltf::Accessor, data: &Data) -> Result<Vec<u8>, GltfError> {
+    let buffers = data.buffers;
     let a = accessor.index();
     let size = accessor.size();
     let count = accessor.count();
     let total = count
         .checked_mul(size)
         .ok_or_else(|| accessor_error(a, "too large"))?;
+    if accessor.view().is_none() && total > data.backing {
+        return Err(accessor_error(
+            a,
+            format!(
+                "{count} elements without a buffer view ({total} bytes of zeros) is more than the {} bytes of the whole document; only a sparse accessor's given values are data",
+                data.backing
+            ),
+        ));
+    }
     let mut out = match accessor.view() {
         Some(view) => {
             let elements = view_elements(&view, accessor.offset(), count, size, buffers)

@@ -546,6 +546,18 @@ pub enum InputError {
         /// What the input is.
         what: String,
     },
+    /// The input is longer than its point budget allows ([`PointBudget::max_bytes`]).
+    #[error(
+        "{input}: the input is longer than {max_bytes} bytes, the most read for a point budget of {max_points}; raise the budget with --max-points N"
+    )]
+    TooLong {
+        /// The path, or `<stdin>`.
+        input: String,
+        /// The most bytes read.
+        max_bytes: u64,
+        /// The point budget.
+        max_points: u64,
+    },
     /// The input was read and gave no points.
     #[error("{input}: no points in this {format} input")]
     NoPoints {
@@ -590,10 +602,7 @@ pub enum InputError {
 /// ```
 pub fn read_path(path: &Path, options: &InputOptions) -> Result<InputPoints, InputError> {
     let input = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|error| InputError::Io {
-        input: input.clone(),
-        error,
-    })?;
+    let bytes = read_file_within(path, &input, options.budget)?;
     let format = match options.format {
         Some(format) => format,
         None => detected(&bytes, &input, Some(path))?,
@@ -691,20 +700,87 @@ fn checked(
 /// # }
 /// ```
 pub fn read_stdin(options: &InputOptions) -> Result<InputPoints, InputError> {
-    use std::io::Read;
-    let mut bytes = Vec::new();
-    std::io::stdin()
-        .lock()
-        .read_to_end(&mut bytes)
-        .map_err(|error| InputError::Io {
-            input: text::STDIN_NAME.to_owned(),
-            error,
-        })?;
+    let bytes = read_within(std::io::stdin().lock(), text::STDIN_NAME, options.budget)?;
     let format = match options.format {
         Some(format) => format,
         None => detected(&bytes, text::STDIN_NAME, None)?,
     };
     read_bytes(&bytes, text::STDIN_NAME, None, format, options)
+}
+
+/// The bytes of `reader` to its end, at most [`PointBudget::max_bytes`] of them: a
+/// longer input (one that never ends) is an error naming `input`, not a machine out of
+/// memory.
+///
+/// # Errors
+/// [`InputError::Io`] when reading fails, [`InputError::TooLong`] past the limit.
+///
+/// # Example
+/// ```
+/// use outliner::io::budget::PointBudget;
+/// use outliner::io::input::read_within;
+/// let endless = std::io::repeat(b'1');
+/// let err = read_within(endless, "<stdin>", PointBudget::new(10)).unwrap_err();
+/// assert!(err.to_string().starts_with("<stdin>: the input is longer than 67110144 bytes"));
+/// assert_eq!(read_within(&b"0 0\n"[..], "p.txt", PointBudget::new(1)).unwrap(), b"0 0\n");
+/// ```
+pub fn read_within(
+    reader: impl std::io::Read,
+    input: &str,
+    budget: PointBudget,
+) -> Result<Vec<u8>, InputError> {
+    use std::io::Read;
+    let max_bytes = budget.max_bytes();
+    let mut bytes = Vec::new();
+    reader
+        .take(max_bytes.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(|error| InputError::Io {
+            input: input.to_owned(),
+            error,
+        })?;
+    if u64::try_from(bytes.len()).unwrap_or(u64::MAX) > max_bytes {
+        return Err(too_long(input, budget));
+    }
+    Ok(bytes)
+}
+
+/// The bytes of the file at `path`, as [`read_within`]; a regular file longer than the
+/// limit is refused by its size, before it is read.
+///
+/// # Errors
+/// As [`read_within`].
+///
+/// # Example
+/// ```
+/// use outliner::io::budget::PointBudget;
+/// use outliner::io::input::read_file_within;
+/// let err = read_file_within("no/such/p.txt".as_ref(), "no/such/p.txt", PointBudget::default());
+/// assert!(err.unwrap_err().to_string().starts_with("no/such/p.txt: "));
+/// ```
+pub fn read_file_within(
+    path: &Path,
+    input: &str,
+    budget: PointBudget,
+) -> Result<Vec<u8>, InputError> {
+    let io_error = |error| InputError::Io {
+        input: input.to_owned(),
+        error,
+    };
+    let file = std::fs::File::open(path).map_err(io_error)?;
+    let metadata = file.metadata().map_err(io_error)?;
+    if metadata.is_file() && metadata.len() > budget.max_bytes() {
+        return Err(too_long(input, budget));
+    }
+    read_within(file, input, budget)
+}
+
+fn too_long(input: &str, budget: PointBudget) -> InputError {
+    InputError::TooLong {
+        input: input.to_owned(),
+        max_bytes: budget.max_bytes(),
+        max_points: budget.max(),
+    }
 }
 
 /// Reads points from an input's bytes in `format`; `input` names it in errors and `base`

@@ -200,7 +200,8 @@ fn crs_of(header: &las::Header) -> Option<Crs> {
 /// source id 7, and `wkt` as its CRS record when given. Used by tests and benchmarks.
 ///
 /// # Errors
-/// A [`LasError`] when the `las` crate refuses a point.
+/// A [`LasError`] when the `las` crate refuses a point (a coordinate beyond ±2 147 483.647,
+/// which millimetres in 32 bits cannot hold).
 pub fn write(points: &[(Point, u8)], wkt: Option<&str>) -> Result<Vec<u8>, LasError> {
     let error = |error| LasError::Las {
         at: "writing".into(),
@@ -217,6 +218,12 @@ pub fn write(points: &[(Point, u8)], wkt: Option<&str>) -> Result<Vec<u8>, LasEr
         y: scale,
         z: scale,
     };
+    // Every coordinate must fit the scale before the writer exists: the `las` writer
+    // panics when it is dropped after a failed write.
+    for &(p, _) in points {
+        scale.inverse(p[0]).map_err(error)?;
+        scale.inverse(p[1]).map_err(error)?;
+    }
     let mut header = builder.into_header().map_err(error)?;
     if let Some(wkt) = wkt {
         header.set_wkt_crs(wkt.as_bytes().to_vec()).map_err(error)?;
@@ -283,5 +290,12 @@ mod tests {
         let err = read(Cursor::new(bytes[..cut].to_vec()), None).unwrap_err();
         assert!(err.to_string().starts_with("point record 0: "), "{err}");
         assert_eq!(open(Cursor::new(bytes)).unwrap().total(), 100);
+    }
+
+    #[test]
+    fn a_point_beyond_the_scale_is_an_error_not_a_panic() {
+        // Found by fuzzing: the writer panicked when dropped after the failed write.
+        let err = write(&[([0.0, 0.0], 2), ([1e12, 0.0], 2)], None).unwrap_err();
+        assert!(err.to_string().starts_with("writing: "), "{err}");
     }
 }

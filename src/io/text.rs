@@ -439,7 +439,7 @@ fn pick(names: &[String], columns: &Columns) -> Result<Chosen, String> {
         names
             .iter()
             .position(|n| *n == wanted)
-            .ok_or_else(|| format!("no column named \"{wanted}\""))
+            .ok_or_else(|| format!("no column named \"{}\"", echo(&wanted)))
     };
     let by_names = |candidates: &[&str], axis: &str| -> Result<usize, String> {
         let found: Vec<usize> = (0..names.len())
@@ -453,11 +453,13 @@ fn pick(names: &[String], columns: &Columns) -> Result<Chosen, String> {
             )),
             _ => Err(format!(
                 "several {axis} columns ({}); choose with --x and --y",
-                found
-                    .iter()
-                    .map(|&i| names[i].as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                echo(
+                    &found
+                        .iter()
+                        .map(|&i| names[i].as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
             )),
         }
     };

@@ -26,6 +26,7 @@
 //! ```
 
 use super::crs::Crs;
+use super::echo::echo;
 use crate::geometry::Point;
 
 /// The deepest nesting of `GEOMETRYCOLLECTION`s read (deeper input is refused, not
@@ -404,7 +405,7 @@ impl Parser<'_> {
                 Ok(v)
             }
             _ if token.parse::<f64>().is_ok() => {
-                Err(self.error(format!("expected a finite number, found `{token}`")))
+                Err(self.error(format!("expected a finite number, found `{}`", echo(token))))
             }
             _ => Err(self.error(format!("expected a number, found {}", self.found()))),
         }
