@@ -2,7 +2,9 @@
 //! (open) or Polygon (closed) features, the method and its parameters as properties.
 
 use crate::geometry::{Point, Polygon};
-use serde_json::{Map, Value, json};
+use serde::{Serialize, Serializer};
+use serde_json::{Map, Value};
+use std::borrow::Cow;
 
 /// A curve in coordinates, for output.
 #[derive(Debug, Clone, PartialEq)]
@@ -13,31 +15,90 @@ pub struct CoordinateCurve {
     pub points: Vec<Point>,
 }
 
-fn position(p: Point) -> Value {
-    json!([p[0], p[1]])
+/// A geometry's coordinates, serialized straight from the borrowed vertices (no
+/// `serde_json::Value` tree: a mask's outline has hundreds of thousands of them).
+enum Coordinates<'a> {
+    /// A Polygon's rings.
+    Polygon(&'a Polygon),
+    /// A MultiPolygon's polygons.
+    MultiPolygon(&'a [Polygon]),
+    /// A closed curve as a Polygon's one ring.
+    Ring(&'a [Point]),
+    /// An open curve.
+    Line(&'a [Point]),
 }
 
-/// A closed GeoJSON ring: the first position repeated at the end.
-fn ring(points: &[Point]) -> Value {
-    Value::Array(
-        points
-            .iter()
-            .chain(points.first())
-            .map(|&p| position(p))
-            .collect(),
-    )
+/// A GeoJSON ring: the first position repeated at the end.
+struct Ring<'a>(&'a [Point]);
+
+impl Serialize for Ring<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.iter().chain(self.0.first()))
+    }
 }
 
-fn polygon_coordinates(polygon: &Polygon) -> Value {
-    Value::Array(polygon.rings().map(ring).collect())
+/// A polygon's rings, exterior first.
+struct Rings<'a>(&'a Polygon);
+
+impl Serialize for Rings<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.rings().map(Ring))
+    }
 }
 
-fn feature(geometry: Value, properties: &Map<String, Value>) -> Value {
-    json!({"type": "Feature", "geometry": geometry, "properties": properties})
+impl Serialize for Coordinates<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match *self {
+            Coordinates::Polygon(polygon) => Rings(polygon).serialize(s),
+            Coordinates::MultiPolygon(polygons) => s.collect_seq(polygons.iter().map(Rings)),
+            Coordinates::Ring(points) => s.collect_seq([Ring(points)]),
+            Coordinates::Line(points) => s.collect_seq(points),
+        }
+    }
 }
 
-fn collection(features: Vec<Value>) -> String {
-    json!({"type": "FeatureCollection", "features": features}).to_string()
+/// Fields in the order `serde_json::Map` keeps them (sorted), as the rest of the output.
+#[derive(Serialize)]
+struct Geometry<'a> {
+    coordinates: Coordinates<'a>,
+    #[serde(rename = "type")]
+    kind: &'static str,
+}
+
+#[derive(Serialize)]
+struct Feature<'a> {
+    geometry: Geometry<'a>,
+    properties: Cow<'a, Map<String, Value>>,
+    #[serde(rename = "type")]
+    kind: &'static str,
+}
+
+fn feature<'a>(
+    kind: &'static str,
+    coordinates: Coordinates<'a>,
+    properties: Cow<'a, Map<String, Value>>,
+) -> Feature<'a> {
+    Feature {
+        geometry: Geometry { coordinates, kind },
+        properties,
+        kind: "Feature",
+    }
+}
+
+#[derive(Serialize)]
+struct Collection<'a> {
+    features: Vec<Feature<'a>>,
+    #[serde(rename = "type")]
+    kind: &'static str,
+}
+
+fn collection(features: Vec<Feature<'_>>) -> String {
+    let collection = Collection {
+        features,
+        kind: "FeatureCollection",
+    };
+    // Strings for keys and finite-or-null numbers: serializing into a string cannot fail.
+    serde_json::to_string(&collection).unwrap_or_default()
 }
 
 /// A FeatureCollection with one feature: a Polygon for one polygon, a MultiPolygon for
@@ -59,14 +120,11 @@ fn collection(features: Vec<Value>) -> String {
 /// assert_eq!(value["features"][0]["properties"]["method"], "alpha");
 /// ```
 pub fn polygons(polygons: &[Polygon], properties: &Map<String, Value>) -> String {
-    let geometry = match polygons {
-        [one] => json!({"type": "Polygon", "coordinates": polygon_coordinates(one)}),
-        many => json!({
-            "type": "MultiPolygon",
-            "coordinates": many.iter().map(polygon_coordinates).collect::<Vec<_>>(),
-        }),
+    let (kind, coordinates) = match polygons {
+        [one] => ("Polygon", Coordinates::Polygon(one)),
+        many => ("MultiPolygon", Coordinates::MultiPolygon(many)),
     };
-    collection(vec![feature(geometry, properties)])
+    collection(vec![feature(kind, coordinates, Cow::Borrowed(properties))])
 }
 
 /// A FeatureCollection with one feature per curve: a LineString for an open curve, a
@@ -84,14 +142,21 @@ pub fn curves(curves: &[CoordinateCurve], properties: &Map<String, Value>) -> St
         .iter()
         .enumerate()
         .map(|(k, c)| {
-            let geometry = if c.closed {
-                json!({"type": "Polygon", "coordinates": [ring(&c.points)]})
-            } else {
-                json!({"type": "LineString", "coordinates": c.points.iter().map(|&p| position(p)).collect::<Vec<_>>()})
-            };
             let mut properties = properties.clone();
             properties.insert("curve".into(), k.into());
-            feature(geometry, &properties)
+            if c.closed {
+                feature(
+                    "Polygon",
+                    Coordinates::Ring(&c.points),
+                    Cow::Owned(properties),
+                )
+            } else {
+                feature(
+                    "LineString",
+                    Coordinates::Line(&c.points),
+                    Cow::Owned(properties),
+                )
+            }
         })
         .collect();
     collection(features)

@@ -520,11 +520,19 @@ impl Luma {
     /// assert_eq!((h[0], h[255], h[128]), (1, 1, 0));
     /// ```
     pub fn histogram(&self) -> [u64; 256] {
-        let mut histogram = [0u64; 256];
-        for &v in &self.pixels {
-            histogram[v as usize] += 1;
+        // Four interleaved counts, so that a run of equal values (a mask is nearly all
+        // runs) does not wait on one counter.
+        let mut counts = [[0u64; 256]; 4];
+        let mut quads = self.pixels.chunks_exact(4);
+        for quad in &mut quads {
+            for (count, &v) in counts.iter_mut().zip(quad) {
+                count[usize::from(v)] += 1;
+            }
         }
-        histogram
+        for &v in quads.remainder() {
+            counts[0][usize::from(v)] += 1;
+        }
+        std::array::from_fn(|v| counts.iter().map(|c| c[v]).sum())
     }
 
     fn check(&self) -> Result<(), ImageError> {
@@ -985,7 +993,7 @@ pub fn decode(bytes: &[u8], max_pixels: u64) -> Result<Luma, ImageError> {
             la.pixels().map(|p| p.0[1]).collect()
         }
     } else {
-        image.to_luma8().into_raw()
+        image.into_luma8().into_raw()
     };
     Ok(Luma::new(width, height, pixels))
 }

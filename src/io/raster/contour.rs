@@ -120,23 +120,33 @@ pub fn trace(
     Ok(nest(links.rings()))
 }
 
-/// The signed values `f` of the pixels, foreground `f > 0`, read a row at a time with the
-/// surrounding background: padded row `0` and `h + 1`, column `0` and `w + 1` lie outside
-/// the image, each the mirror `−f` of the image pixel next to it (so the outline crosses
-/// half-way), or slightly negative where that pixel is background too.
+/// The signed values `f` of the pixels, foreground `f > 0`, with the surrounding
+/// background: padded row `0` and `h + 1`, column `0` and `w + 1` lie outside the image,
+/// each the mirror `−f` of the image pixel next to it (so the outline crosses half-way),
+/// or slightly negative where that pixel is background too.
+///
+/// Which side each pixel is on comes from a table of the 256 lumas, a row at a time; the
+/// values themselves are computed only at the cells the outline crosses.
 struct Field<'a> {
     image: &'a Luma,
     level: f64,
     bright: bool,
+    /// 1 for the lumas that are foreground, 0 for the others.
+    side: [u8; 256],
 }
 
 impl Field<'_> {
     fn new(image: &Luma, level: f64, bright: bool) -> Field<'_> {
-        Field {
+        let mut field = Field {
             image,
             level,
             bright,
+            side: [0; 256],
+        };
+        for luma in 0..=u8::MAX {
+            field.side[usize::from(luma)] = u8::from(field.value(luma) > 0.0);
         }
+        field
     }
 
     fn value(&self, luma: u8) -> f64 {
@@ -148,43 +158,51 @@ impl Field<'_> {
         if f > 0.0 { f } else { f.min(-AT_LEVEL) }
     }
 
-    /// Padded row `rp` (0 ..= h + 1) into `row` (length w + 2).
-    fn row(&self, rp: usize, row: &mut [f64]) {
+    /// The value at padded row `rp` (0 ..= h + 1) and column `cp` (0 ..= w + 1).
+    fn at(&self, rp: usize, cp: usize) -> f64 {
         let (w, h) = (self.image.width, self.image.height);
-        let mirror = |f: f64| if f > 0.0 { -f } else { -AT_LEVEL };
-        let image_row = rp.saturating_sub(1).min(h - 1);
-        let pixels = &self.image.pixels[image_row * w..(image_row + 1) * w];
-        if rp == 0 || rp == h + 1 {
-            row[0] = -AT_LEVEL;
-            row[w + 1] = -AT_LEVEL;
-            for (out, &p) in row[1..=w].iter_mut().zip(pixels) {
-                *out = mirror(self.value(p));
-            }
-        } else {
-            for (out, &p) in row[1..=w].iter_mut().zip(pixels) {
-                *out = self.value(p);
-            }
-            row[0] = mirror(row[1]);
-            row[w + 1] = mirror(row[w]);
+        let pixel = self.image.pixels[(rp.clamp(1, h) - 1) * w + cp.clamp(1, w) - 1];
+        let f = self.value(pixel);
+        match ((1..=h).contains(&rp), (1..=w).contains(&cp)) {
+            (true, true) => f,
+            (false, false) => -AT_LEVEL,
+            _ if f > 0.0 => -f,
+            _ => -AT_LEVEL,
         }
+    }
+
+    /// The sides of padded row `rp` (0 ..= h + 1) into `row` (length w + 2): 1 where the
+    /// pixel is foreground; the padding is background.
+    fn sides(&self, rp: usize, row: &mut [u8]) {
+        let (w, h) = (self.image.width, self.image.height);
+        if rp == 0 || rp > h {
+            row.fill(0);
+            return;
+        }
+        let pixels = &self.image.pixels[(rp - 1) * w..rp * w];
+        for (out, &p) in row[1..=w].iter_mut().zip(pixels) {
+            *out = self.side[usize::from(p)];
+        }
+        row[0] = 0;
+        row[w + 1] = 0;
     }
 
     /// How many grid edges the outline crosses (each is one vertex).
     fn crossings(&self) -> u64 {
-        let w = self.image.width;
-        let (mut above, mut here) = (vec![0.0; w + 2], vec![0.0; w + 2]);
+        let (w, h) = (self.image.width, self.image.height);
+        let changes = |a: &[u8], b: &[u8]| -> u64 {
+            a.chunks(1 << 16)
+                .zip(b.chunks(1 << 16))
+                .map(|(a, b)| {
+                    u64::from(a.iter().zip(b).map(|(x, y)| u32::from(x ^ y)).sum::<u32>())
+                })
+                .sum()
+        };
+        let (mut above, mut here) = (vec![0u8; w + 2], vec![0u8; w + 2]);
         let mut count = 0u64;
-        for rp in 0..self.image.height + 2 {
-            self.row(rp, &mut here);
-            let horizontal = here.windows(2).filter(|p| (p[0] > 0.0) != (p[1] > 0.0));
-            count += horizontal.count() as u64;
-            if rp > 0 {
-                let vertical = above
-                    .iter()
-                    .zip(&here)
-                    .filter(|(a, b)| (**a > 0.0) != (**b > 0.0));
-                count += vertical.count() as u64;
-            }
+        for rp in 1..=h + 1 {
+            self.sides(rp, &mut here);
+            count += changes(&here[..=w], &here[1..]) + changes(&above, &here);
             std::mem::swap(&mut above, &mut here);
         }
         count
@@ -197,26 +215,36 @@ impl Field<'_> {
             points: Vec::with_capacity(capacity),
             next: vec![NONE; capacity],
         };
-        let (mut top, mut bottom) = (vec![0.0; w + 2], vec![0.0; w + 2]);
-        // The vertex on each horizontal edge of the row of cells' top side, and bottom side.
+        let (mut top, mut bottom) = (vec![0u8; w + 2], vec![0u8; w + 2]);
+        // The vertex on each horizontal edge of the row of cells' top side, and bottom side;
+        // an entry is read only where its edge is crossed, and then the cell before wrote it.
         let (mut top_ids, mut bottom_ids) = (vec![NONE; w + 1], vec![NONE; w + 1]);
-        self.row(0, &mut top);
         for rp in 0..=h {
-            self.row(rp + 1, &mut bottom);
+            self.sides(rp + 1, &mut bottom);
             // y of padded row rp, and of rp + 1.
             let (y_top, y_bottom) = (h as f64 - rp as f64, h as f64 - rp as f64 - 1.0);
             let mut left_id = NONE;
             for cp in 0..=w {
+                let corners = [bottom[cp], bottom[cp + 1], top[cp + 1], top[cp]];
+                if corners == [0; 4] || corners == [1; 4] {
+                    continue;
+                }
+                let fg = corners.map(|c| c != 0);
                 let x = cp as f64 - 1.0;
-                let [tl, tr, bl, br] = [top[cp], top[cp + 1], bottom[cp], bottom[cp + 1]];
-                let fg = [bl > 0.0, br > 0.0, tr > 0.0, tl > 0.0];
+                // The corners' values, computed where they are needed.
+                let tl = || self.at(rp, cp);
+                let tr = || self.at(rp, cp + 1);
+                let bl = || self.at(rp + 1, cp);
+                let br = || self.at(rp + 1, cp + 1);
                 let bottom_id = if fg[0] != fg[1] {
-                    links.add([x + bl / (bl - br), y_bottom])
+                    let (l, r) = (bl(), br());
+                    links.add([x + l / (l - r), y_bottom])
                 } else {
                     NONE
                 };
                 let right_id = if fg[1] != fg[2] {
-                    links.add([x + 1.0, y_top - tr / (tr - br)])
+                    let (t, b) = (tr(), br());
+                    links.add([x + 1.0, y_top - t / (t - b)])
                 } else {
                     NONE
                 };
@@ -225,11 +253,8 @@ impl Field<'_> {
                 // left (TL → BL); edge i runs from corner fg[i] to fg[i + 1].
                 let edges = [bottom_id, right_id, top_ids[cp], left_id];
                 left_id = right_id;
-                if fg.iter().all(|&f| f == fg[0]) {
-                    continue;
-                }
                 let saddle = fg[0] == fg[2] && fg[1] == fg[3];
-                let joined = (tl + tr + bl + br) > 0.0;
+                let joined = saddle && (tl() + tr() + bl() + br()) > 0.0;
                 for i in (0..4).filter(|&i| fg[i] && !fg[(i + 1) % 4]) {
                     // A saddle's leaving edge goes round a background corner to the next
                     // entering edge when the foreground is joined, round its own
