@@ -24,6 +24,7 @@ pub mod delaunay;
 pub mod geo;
 pub mod geometry;
 pub mod io;
+mod parallel;
 pub mod reconstruct;
 pub mod render;
 pub mod synth;

@@ -9,9 +9,9 @@ use crate::geometry::{Orientation, Point, lexicographic, orientation};
 
 /// A finished construction, with every id an input index.
 pub(crate) struct Built {
-    /// The mesh and one outgoing half-edge per input index (`None` for duplicates);
-    /// `None` when the points are all collinear (or fewer than three distinct).
-    pub(crate) mesh: Option<(Mesh, Vec<Option<HalfEdgeId>>)>,
+    /// The mesh and one outgoing half-edge per input index ([`HalfEdgeId::NONE`] for
+    /// duplicates); `None` when the points are all collinear (or fewer than three distinct).
+    pub(crate) mesh: Option<(Mesh, Vec<HalfEdgeId>)>,
     /// For collinear inputs: the distinct points sorted along their line.
     pub(crate) chain: Vec<VertexId>,
     /// `[merged, kept]` input indices, sorted by `merged`.
@@ -34,7 +34,7 @@ pub(crate) fn by_edge_flips(points: &[Point]) -> Built {
         // Flips move origins between half-edge slots: note the outgoing edges afresh.
         for (h, v) in mesh.topology.origins.iter().enumerate() {
             if !v.is_ghost() {
-                vertex_edge[v.index()] = Some(HalfEdgeId(h as u32));
+                vertex_edge[v.index()] = HalfEdgeId(h as u32);
             }
         }
     }
@@ -86,6 +86,7 @@ fn build_in_order(points: &[Point], plan: Plan, flips: Flips) -> Built {
             keeper[k] = existing.0;
         }
     }
+    drop(near);
     renumber(mesh, points, &order, &keeper)
 }
 
@@ -118,10 +119,10 @@ fn renumber(mut mesh: Mesh, points: &[Point], order: &[u32], keeper: &[u32]) -> 
     // The outgoing half-edges, in insertion order, move to input order; the mesh stops
     // keeping them.
     let outgoing = std::mem::take(&mut mesh.topology.outgoing);
-    let mut vertex_edge = vec![None; order.len()];
+    let mut vertex_edge = vec![HalfEdgeId::NONE; order.len()];
     for (k, &kept) in keeper.iter().enumerate() {
         if kept as usize == k {
-            vertex_edge[name[k] as usize] = Some(outgoing[k]);
+            vertex_edge[name[k] as usize] = outgoing[k];
         }
     }
     // Same length: the insertion-ordered copy's memory takes the input order back.

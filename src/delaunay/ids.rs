@@ -29,6 +29,10 @@ impl VertexId {
 pub struct HalfEdgeId(pub(crate) u32);
 
 impl HalfEdgeId {
+    /// No half-edge: the mark of a vertex without one (a duplicate) in a per-vertex table,
+    /// four bytes where an `Option` would take eight.
+    pub(crate) const NONE: HalfEdgeId = HalfEdgeId(u32::MAX);
+
     /// The 0-based index of this half-edge.
     #[inline]
     pub fn index(self) -> usize {

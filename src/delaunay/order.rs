@@ -2,6 +2,7 @@
 //! plain random permutation, or the input order.
 
 use crate::geometry::{BoundingBox, Point};
+use crate::parallel;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
@@ -179,15 +180,14 @@ fn grid_curve(points: &[Point]) -> Option<Vec<u32>> {
         0.0
     };
     let cell = |v: f64, min: f64| ((v - min) * scale).min(HILBERT_CELLS - 1.0) as u32;
-    let mut keys: Vec<u64> = points
-        .iter()
-        .zip(0u32..)
-        .map(|(p, i)| {
-            let curve = hilbert_index(cell(p[0], bbox.min[0]), cell(p[1], bbox.min[1]));
-            (u64::from(curve) << 32) | u64::from(i)
-        })
-        .collect();
-    keys.sort_unstable();
+    let mut keys: Vec<u64> = vec![0; points.len()];
+    parallel::fill(&mut keys, |i| {
+        let p = points[i];
+        let curve = hilbert_index(cell(p[0], bbox.min[0]), cell(p[1], bbox.min[1]));
+        (u64::from(curve) << 32) | i as u64
+    });
+    // Keys are distinct (each holds its index), so any sort gives the same order.
+    parallel::sort_unstable(&mut keys);
     let crowded = keys
         .windows(CROWDED + 1)
         .any(|w| w[0] >> 32 == w[CROWDED] >> 32);
@@ -246,10 +246,25 @@ fn hilbert_sort(items: &mut [Item], axis: usize, up_x: bool, up_y: bool) {
     let (low, high) = split(items, axis, up_x);
     let (q0, q1) = split(low, other, up_y);
     let (q2, q3) = split(high, other, !up_y);
-    hilbert_sort(q0, other, up_y, up_x);
-    hilbert_sort(q1, axis, up_x, up_y);
-    hilbert_sort(q2, axis, up_x, up_y);
-    hilbert_sort(q3, other, !up_y, !up_x);
+    // The quarters are disjoint: sorting them side by side changes nothing.
+    let (low, high) = (q0.len() + q1.len(), q2.len() + q3.len());
+    parallel::join(
+        low + high,
+        || {
+            parallel::join(
+                low,
+                || hilbert_sort(q0, other, up_y, up_x),
+                || hilbert_sort(q1, axis, up_x, up_y),
+            )
+        },
+        || {
+            parallel::join(
+                high,
+                || hilbert_sort(q2, axis, up_x, up_y),
+                || hilbert_sort(q3, other, !up_y, !up_x),
+            )
+        },
+    );
 }
 
 /// Partitions `items` at their median along `axis` (ascending if `up`) into the halves

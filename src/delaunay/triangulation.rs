@@ -89,10 +89,8 @@ pub struct Triangulation {
 #[derive(Debug, Clone)]
 enum Layout {
     /// At least one triangle; `vertex_edge[i]` is an outgoing half-edge of vertex `i`, or
-    /// `None` for a duplicate.
-    Planar {
-        vertex_edge: Vec<Option<HalfEdgeId>>,
-    },
+    /// [`HalfEdgeId::NONE`] for a duplicate.
+    Planar { vertex_edge: Vec<HalfEdgeId> },
     /// All points on a line: the distinct points sorted along it, and each one's position
     /// in that chain.
     Collinear {
@@ -219,7 +217,9 @@ impl Triangulation {
     /// Whether input point `i` is a vertex (it is, unless it duplicates an earlier point).
     pub fn is_vertex(&self, i: usize) -> bool {
         match &self.layout {
-            Layout::Planar { vertex_edge } => vertex_edge.get(i).is_some_and(Option::is_some),
+            Layout::Planar { .. } => {
+                u32::try_from(i).is_ok_and(|i| self.outgoing(VertexId(i)).is_some())
+            }
             Layout::Collinear { position, .. } => position.get(i).is_some_and(Option::is_some),
         }
     }
@@ -298,8 +298,8 @@ impl Triangulation {
     /// input, its neighbours along the line). Empty for a duplicate or an unknown index.
     pub fn neighbors(&self, v: VertexId) -> Vec<VertexId> {
         match &self.layout {
-            Layout::Planar { vertex_edge } => {
-                let Some(start) = vertex_edge.get(v.index()).copied().flatten() else {
+            Layout::Planar { .. } => {
+                let Some(start) = self.outgoing(v) else {
                     return Vec::new();
                 };
                 let topology = &self.mesh.topology;
@@ -433,7 +433,10 @@ impl Triangulation {
     /// collinear input. The others follow counter-clockwise as `twin(h.prev())`.
     pub fn outgoing(&self, v: VertexId) -> Option<HalfEdgeId> {
         match &self.layout {
-            Layout::Planar { vertex_edge } => vertex_edge.get(v.index()).copied().flatten(),
+            Layout::Planar { vertex_edge } => vertex_edge
+                .get(v.index())
+                .copied()
+                .filter(|&h| h != HalfEdgeId::NONE),
             Layout::Collinear { .. } => None,
         }
     }

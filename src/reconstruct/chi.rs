@@ -31,6 +31,7 @@
 use super::boundary::IndexPolygon;
 use crate::delaunay::{HalfEdgeId, TriangleId, Triangulation, VertexId};
 use crate::geometry::{Point, Polygon, lexicographic, polygon::signed_area};
+use crate::parallel;
 use std::cmp::Ordering;
 
 /// How the length threshold `l` is chosen.
@@ -804,29 +805,31 @@ impl<'a> Erosion<'a> {
     /// Step 3: opens holes at interior triangles with an edge longer than the threshold.
     fn holes(&mut self, order: HoleSeeds) {
         let t = self.t;
-        let mut seeds: Vec<Seed> = t
-            .triangle_ids()
-            .filter(|&tri| self.kept[tri.index()])
-            .filter_map(|tri| {
-                let c = t.corners(tri);
-                if c.iter().any(|v| self.on_boundary[v.index()]) {
-                    return None;
-                }
-                let p = c.map(|v| t.point(v));
-                let longest = (0..3)
-                    .map(|k| distance(p[k], p[(k + 1) % 3]))
-                    .fold(0.0, f64::max);
-                let mut corners = c;
-                sort_by_position(t, &mut corners);
-                (longest > self.length).then_some(Seed {
-                    longest,
-                    area: area(p[0], p[1], p[2]),
-                    corners,
-                    triangle: tri,
-                })
+        let mut seeds: Vec<Seed> = parallel::filter_map(self.kept.len(), |i| {
+            // Ghost triangles are not kept.
+            if !self.kept[i] {
+                return None;
+            }
+            let tri = TriangleId::from_index(i);
+            let c = t.corners(tri);
+            if c.iter().any(|v| self.on_boundary[v.index()]) {
+                return None;
+            }
+            let p = c.map(|v| t.point(v));
+            let longest = (0..3)
+                .map(|k| distance(p[k], p[(k + 1) % 3]))
+                .fold(0.0, f64::max);
+            let mut corners = c;
+            sort_by_position(t, &mut corners);
+            (longest > self.length).then_some(Seed {
+                longest,
+                area: area(p[0], p[1], p[2]),
+                corners,
+                triangle: tri,
             })
-            .collect();
-        seeds.sort_unstable_by(|a, b| {
+        });
+        // Two seeds never compare equal (their corners differ), so the order is total.
+        parallel::sort_unstable_by(&mut seeds, |a, b| {
             let size = a
                 .longest
                 .total_cmp(&b.longest)

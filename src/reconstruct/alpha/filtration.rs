@@ -4,6 +4,7 @@ use super::shape::{self, AlphaOptions, AlphaShape};
 use super::{AlphaError, Classification, Mode, Radius};
 use crate::delaunay::{HalfEdgeId, TriangleId, Triangulation, VertexId};
 use crate::geometry::{Angle, Point, angle, orientation_determinant};
+use crate::parallel;
 use std::sync::OnceLock;
 
 /// The critical radii MATLAB's `criticalAlpha` names.
@@ -79,21 +80,29 @@ impl<'t> AlphaFiltration<'t> {
     pub fn new(t: &'t Triangulation) -> AlphaFiltration<'t> {
         let half_edges = t.half_edge_count();
         let mut triangle = vec![f64::INFINITY; half_edges / 3];
+        parallel::fill(&mut triangle, |i| {
+            let tri = TriangleId::from_index(i);
+            if t.is_ghost(tri) {
+                return f64::INFINITY;
+            }
+            let [a, b, c] = t.corners(tri).map(|v| t.point(v));
+            squared_circumradius(a, b, c)
+        });
         // First per side: the edge's squared half-length, or +∞ when the triangle's apex
         // over it is strictly inside the circle on the edge (an obtuse angle).
         let mut gabriel = vec![f64::INFINITY; half_edges];
-        let side = |p: Point, apex: Point, q: Point| match angle(p, apex, q) {
-            Angle::Obtuse => f64::INFINITY,
-            Angle::Right | Angle::Acute => squared_half_length(p, q),
-        };
-        for tri in t.triangle_ids() {
-            let [a, b, c] = t.corners(tri).map(|v| t.point(v));
-            triangle[tri.index()] = squared_circumradius(a, b, c);
-            let [h0, h1, h2] = tri.half_edges();
-            gabriel[h0.index()] = side(a, c, b);
-            gabriel[h1.index()] = side(b, a, c);
-            gabriel[h2.index()] = side(c, b, a);
-        }
+        parallel::fill(&mut gabriel, |i| {
+            let h = HalfEdgeId::from_index(i);
+            if t.is_ghost(h.triangle()) {
+                return f64::INFINITY;
+            }
+            let [p, apex, q] =
+                [t.origin(h), t.origin(h.prev()), t.destination(h)].map(|v| t.point(v));
+            match angle(p, apex, q) {
+                Angle::Obtuse => f64::INFINITY,
+                Angle::Right | Angle::Acute => squared_half_length(p, q),
+            }
+        });
         // Then per edge: Gabriel when neither side's apex is inside; a hull edge has one
         // side (its ghost triangle's apex is the ghost vertex), which the ghost side copies.
         for tri in t.triangle_ids() {
@@ -315,7 +324,7 @@ impl<'t> AlphaFiltration<'t> {
                 .filter(|&v| v > 0.0)
                 .map(f64::to_bits)
                 .collect();
-            bits.sort_unstable();
+            parallel::sort_unstable(&mut bits);
             bits.dedup();
             bits.into_iter().map(f64::from_bits).collect()
         })
