@@ -58,6 +58,22 @@ pub(crate) fn filter_map<T: Send>(n: usize, keep: impl Fn(usize) -> Option<T> + 
     (0..n).filter_map(keep).collect()
 }
 
+/// `value(scratch, item)` for every item, in order; each thread makes its own scratch
+/// space with `scratch`, and `value` must not depend on what an earlier item left in it.
+pub(crate) fn map_with<I: Sync, S, T: Send>(
+    items: &[I],
+    scratch: impl Fn() -> S + Sync + Send,
+    value: impl Fn(&mut S, &I) -> T + Sync + Send,
+) -> Vec<T> {
+    #[cfg(feature = "parallel")]
+    if items.len() >= SMALLEST_SPLIT {
+        use rayon::iter::{IntoParallelRefIterator, ParallelIterator};
+        return items.par_iter().map_init(&scratch, &value).collect();
+    }
+    let mut space = scratch();
+    items.iter().map(|item| value(&mut space, item)).collect()
+}
+
 /// Runs `a` and `b`, at the same time when `size` (the work's item count) is worth it.
 pub(crate) fn join(size: usize, a: impl FnOnce() + Send, b: impl FnOnce() + Send) {
     #[cfg(feature = "parallel")]
@@ -94,6 +110,18 @@ mod tests {
 
         let odd = filter_map(n, |i| (key(i) % 2 == 1).then_some(i));
         assert_eq!(odd, (0..n).filter(|&i| key(i) % 2 == 1).collect::<Vec<_>>());
+
+        let lengths = map_with(&slots, Vec::new, |digits: &mut Vec<u8>, &v| {
+            digits.clear();
+            digits.extend(v.to_string().bytes());
+            digits.len()
+        });
+        assert!(
+            lengths
+                .iter()
+                .zip(&slots)
+                .all(|(&l, v)| l == v.to_string().len())
+        );
 
         let (mut left, mut right) = (Vec::new(), Vec::new());
         join(n, || left.push(1), || right.push(2));

@@ -7,6 +7,7 @@
 use super::boundary::{Curves, curves};
 use crate::delaunay::{Triangulation, TriangulationError, VertexId};
 use crate::geometry::Point;
+use crate::parallel;
 
 /// A curve reconstruction: the chosen Delaunay edges and the curves they form.
 ///
@@ -47,7 +48,7 @@ impl CurveReconstruction {
                 e.swap(0, 1);
             }
         }
-        edges.sort_unstable();
+        parallel::sort_unstable(&mut edges);
         edges.dedup();
         let curves = curves(&edges);
         CurveReconstruction { edges, curves }

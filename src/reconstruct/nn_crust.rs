@@ -4,6 +4,7 @@
 use super::crust::CurveReconstruction;
 use crate::delaunay::{Triangulation, VertexId};
 use crate::geometry::{Angle, angle, distance_order, lexicographic};
+use crate::parallel;
 use std::cmp::Ordering;
 
 /// The NN-crust of the samples of `t`: for each sample p, the edge pq to its nearest
@@ -52,11 +53,14 @@ use std::cmp::Ordering;
 /// # }
 /// ```
 pub fn nn_crust(t: &Triangulation) -> CurveReconstruction {
-    let mut edges: Vec<[VertexId; 2]> = Vec::with_capacity(2 * t.vertex_count());
-    let mut around: Vec<VertexId> = Vec::new();
-    for p in vertices_in_mesh_order(t) {
-        neighbours(t, p, &mut around);
-        let (nearest, half) = nearest_and_half(t, p, &around);
+    let vertices = vertices_in_mesh_order(t);
+    // Each vertex's choice reads the triangulation only: the vertices split over threads.
+    let chosen = parallel::map_with(&vertices, Vec::new, |around, &p| {
+        neighbours(t, p, around);
+        nearest_and_half(t, p, around)
+    });
+    let mut edges: Vec<[VertexId; 2]> = Vec::with_capacity(2 * vertices.len());
+    for (&p, (nearest, half)) in vertices.iter().zip(chosen) {
         edges.extend(nearest.into_iter().chain(half).map(|q| [p, q]));
     }
     CurveReconstruction::from_edges(edges)
