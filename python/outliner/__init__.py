@@ -1,5 +1,6 @@
 """Shapes of planar point sets: exact Delaunay triangulation, Voronoi cells, α-shapes,
-concave hulls (χ-shapes), crust and NN-crust, with NumPy in and Shapely out.
+concave hulls (χ-shapes), and curves from samples (crust, NN-crust, HNN-crust, strokes,
+fit, or the automatic choice), with NumPy in and Shapely out.
 
 Every function takes points as an ``(n, 2)`` array (a float64 C-contiguous array is read
 in place), a Shapely geometry (``MultiPoint``, or any geometry's vertices), a GeoSeries or
@@ -42,9 +43,13 @@ __all__ = [
     "by_group",
     "concave_hull",
     "crust",
+    "curve",
     "delaunay",
+    "fit",
+    "hnn_crust",
     "nn_crust",
     "optimal_radius",
+    "strokes",
     "voronoi",
 ]
 
@@ -118,34 +123,76 @@ class ChiShape:
         return _polygon(self._points, (self.exterior, self.holes))
 
 
+CurveMethod = Literal["auto", "crust", "nn-crust", "hnn-crust", "strokes", "fit"]
+
+
 class CurveSet:
-    """Curves reconstructed from samples (crust, NN-crust), with the indices behind them.
+    """Curves reconstructed from samples, with the indices behind them and an account of
+    how they were made.
 
     Attributes:
         edges: ``(e, 2)`` indices, ``i < j``, sorted.
         curves: per curve ``(closed, indices)``, the vertices in order along it.
         branch_vertices: indices of the vertices with more than two edges.
+        method: the method that ran (after ``"auto"``, the one it chose).
+        reason: why it ran: ``"requested"``, or the measurements behind the automatic
+            choice.
+        noise: indices of the points left out because a curve vertex next to them
+            stands for them (``fit``).
+        outliers: indices of the points on no curve for any other reason (for the methods
+            that keep every point, the points they left unconnected).
+        denoised_vertices: indices of the curve vertices the method moved (``fit``).
+        denoised_points: ``(k, 2)`` their new positions, in the input's coordinates.
     """
 
-    def __init__(self, points: np.ndarray, raw: dict):
+    def __init__(self, points: np.ndarray, raw: dict, projection: Any = None):
         self._points = points
         self.edges: np.ndarray = raw["edges"]
         self.curves: list = raw["curves"]
         self.branch_vertices: np.ndarray = raw["branch_vertices"]
+        self.method: str = raw["method"]
+        self.reason: str = raw["reason"]
+        self.noise: np.ndarray = raw["noise"]
+        self.outliers: np.ndarray = raw["outliers"]
+        self.denoised_vertices, moved = raw["denoised"]
+        if projection is not None and len(moved):
+            moved = projection.inverse(np.ascontiguousarray(moved))
+        self.denoised_points: np.ndarray = moved
 
-    @cached_property
-    def geometry(self) -> shapely.MultiLineString:
-        """Every curve as a LineString (a closed one repeats its first point at the end)."""
+    def _positions(self, denoised: bool) -> np.ndarray:
+        if not denoised or len(self.denoised_vertices) == 0:
+            return self._points
+        positions = self._points.copy()
+        positions[self.denoised_vertices] = self.denoised_points
+        return positions
+
+    def _lines(self, denoised: bool) -> shapely.MultiLineString:
+        positions = self._positions(denoised)
         lines = []
         for closed, vertices in self.curves:
             ring = np.append(vertices, vertices[0]) if closed else vertices
-            lines.append(self._points[ring])
+            lines.append(positions[ring])
         return shapely.MultiLineString(lines)
 
-    def to_polygons(self) -> shapely.Geometry:
+    @cached_property
+    def geometry(self) -> shapely.MultiLineString:
+        """Every curve as a LineString through the input points (a closed one repeats its
+        first point at the end)."""
+        return self._lines(denoised=False)
+
+    @cached_property
+    def denoised_geometry(self) -> shapely.MultiLineString:
+        """The curves through the denoised positions where the method moved the points,
+        the input points elsewhere (the same as :attr:`geometry` for every method but
+        ``fit``)."""
+        return self._lines(denoised=True)
+
+    def to_polygons(self, denoised: bool = False) -> shapely.Geometry:
         """The closed curves nested into polygons with holes (a curve inside another is
-        its hole, one inside that an island), by Shapely's ``build_area``."""
-        rings = [self._points[np.append(v, v[0])] for closed, v in self.curves if closed]
+        its hole, one inside that an island), by Shapely's ``build_area``; through the
+        denoised positions if ``denoised``."""
+        positions = self._positions(denoised)
+        rings = [positions[np.append(v, v[0])] for closed, v in self.curves if closed]
         return shapely.build_area(shapely.MultiLineString(rings))
 
 
@@ -321,13 +368,31 @@ class Triangulation:
         )
         return ChiShape(self.points, raw)
 
+    def curve(self, method: CurveMethod = "auto") -> CurveSet:
+        """Curves through the points taken as samples; see :func:`curve`."""
+        return CurveSet(self.points, self._core.curve(method), self.projection)
+
     def crust(self) -> CurveSet:
         """The crust of the points as samples of curves; see :func:`crust`."""
-        return CurveSet(self.points, self._core.crust())
+        return self.curve("crust")
 
     def nn_crust(self) -> CurveSet:
         """The NN-crust of the points as samples of curves; see :func:`nn_crust`."""
-        return CurveSet(self.points, self._core.nn_crust())
+        return self.curve("nn-crust")
+
+    def hnn_crust(self) -> CurveSet:
+        """The HNN-crust of the points as samples of curves; see :func:`hnn_crust`."""
+        return self.curve("hnn-crust")
+
+    def strokes(self) -> CurveSet:
+        """Strokes through the points (open ends, corners, T-junctions); see
+        :func:`strokes`."""
+        return self.curve("strokes")
+
+    def fit(self) -> CurveSet:
+        """Curves fitted through noisy samples, with the points left out and the denoised
+        positions; see :func:`fit`."""
+        return self.curve("fit")
 
 
 def _default_bounds(points: np.ndarray) -> tuple[float, float, float, float]:
@@ -457,6 +522,44 @@ def nn_crust(points: Any, geographic: bool = False) -> shapely.MultiLineString:
     """The NN-crust (Dey & Kumar 1999): each point joined to its nearest neighbour and to
     its nearest neighbour on the other side; exact for ε < 1/3. A MultiLineString."""
     return Triangulation(points, geographic).nn_crust().geometry
+
+
+def hnn_crust(points: Any, geographic: bool = False) -> shapely.MultiLineString:
+    """The HNN-crust (Ohrhallinger, Mitchell & Wimmer 2016): nearest-neighbour edges, then
+    half-neighbour edges only where a point still lacks its second edge, never a third, so
+    open ends and sharp corners survive. A MultiLineString."""
+    return Triangulation(points, geographic).hnn_crust().geometry
+
+
+def strokes(points: Any, geographic: bool = False) -> shapely.MultiLineString:
+    """Strokes through clean samples that may be open, turn sharp corners and meet at
+    T-junctions (drawings, pixel outlines): Delaunay edges taken shortest first, at most
+    two per point, none much longer than the edges already at its ends. A
+    MultiLineString."""
+    return Triangulation(points, geographic).strokes().geometry
+
+
+def fit(points: Any, denoised: bool = True, geographic: bool = False) -> shapely.MultiLineString:
+    """Curves through noisy samples (scans, thick bands): each sample is projected onto a
+    line fitted to its neighbourhood, the projections are thinned and joined as strokes.
+    A MultiLineString through the denoised positions (the input points with
+    ``denoised=False``). The points left out as noise or outliers are in
+    ``Triangulation(points).fit()``'s ``noise`` and ``outliers``."""
+    shape = Triangulation(points, geographic).fit()
+    return shape.denoised_geometry if denoised else shape.geometry
+
+
+def curve(
+    points: Any, method: CurveMethod = "auto", denoised: bool = True, geographic: bool = False
+) -> shapely.MultiLineString:
+    """Curves through points sampled along them, by ``method``: ``"auto"`` measures the
+    input (noise level, density, how strokes come out) and runs ``strokes``, or ``fit`` on
+    noisy samples; or one of ``"crust"``, ``"nn-crust"``, ``"hnn-crust"``, ``"strokes"``,
+    ``"fit"``. A MultiLineString through the denoised positions where the method moved
+    points (the input points with ``denoised=False``). Which method ran and why:
+    ``Triangulation(points).curve(method)``'s ``method`` and ``reason``."""
+    shape = Triangulation(points, geographic).curve(method)
+    return shape.denoised_geometry if denoised else shape.geometry
 
 
 def by_group(frame: Any, method: str, by: str | list[str], **params: Any) -> Any:

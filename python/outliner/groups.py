@@ -17,7 +17,7 @@ from typing import Any, Callable
 import numpy as np
 import shapely
 
-METHODS = ("alpha_shape", "concave_hull", "crust", "nn_crust", "convex_hull")
+METHODS = ("alpha_shape", "concave_hull", "crust", "nn_crust", "hnn_crust", "strokes", "fit", "curve", "convex_hull")
 
 
 def method_function(method: str) -> Callable[..., shapely.Geometry]:
@@ -61,8 +61,9 @@ def by_group(frame: Any, method: str, by: str | list[str], **params: Any) -> Any
     Args:
         frame: a GeoDataFrame whose geometries are points (or any geometries: all their
             vertices count as points of their row's group).
-        method: ``"concave_hull"``, ``"alpha_shape"``, ``"crust"``, ``"nn_crust"`` or
-            ``"convex_hull"``.
+        method: ``"concave_hull"``, ``"alpha_shape"``, a curve method (``"crust"``,
+            ``"nn_crust"``, ``"hnn_crust"``, ``"strokes"``, ``"fit"``, or ``"curve"``, the
+            automatic choice) or ``"convex_hull"``.
         by: the key column, or a list of them. Missing keys form their own group.
         **params: passed to the method, e.g. ``ratio=0.2`` or ``optimal=True``. In a
             geographic CRS (lon/lat) ``geographic=True`` is the default: radii in metres.

@@ -15,8 +15,7 @@ use outliner::geometry::geographic;
 use outliner::reconstruct::alpha::{AlphaFiltration, AlphaOptions, Mode, Radius};
 use outliner::reconstruct::boundary::{Curves, IndexPolygon};
 use outliner::reconstruct::chi::{ChiOptions, HoleSeeds, chi_shape};
-use outliner::reconstruct::crust::{CurveReconstruction, crust};
-use outliner::reconstruct::nn_crust::nn_crust;
+use outliner::reconstruct::curve::{CurveResult, Method, reconstruct};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -71,15 +70,16 @@ fn polygon_list<'py>(py: Python<'py>, polygons: &[IndexPolygon]) -> PyResult<Bou
     rings.into_pyobject(py).map(Bound::into_any)
 }
 
-fn curves_dict<'py>(py: Python<'py>, r: &CurveReconstruction) -> PyResult<Bound<'py, PyDict>> {
+/// A curve result as the dict `Triangulation.curve` documents.
+fn curves_dict<'py>(py: Python<'py>, r: &CurveResult) -> PyResult<Bound<'py, PyDict>> {
     let Curves {
         curves,
         branch_vertices,
-    } = &r.curves;
+    } = &r.reconstruction.curves;
     let out = PyDict::new(py);
     out.set_item(
         "edges",
-        index_array(py, r.edges.iter().map(|e| e.map(index)))?,
+        index_array(py, r.reconstruction.edges.iter().map(|e| e.map(index)))?,
     )?;
     let chains: Vec<(bool, IndexArray<'py>)> = curves
         .iter()
@@ -87,6 +87,19 @@ fn curves_dict<'py>(py: Python<'py>, r: &CurveReconstruction) -> PyResult<Bound<
         .collect();
     out.set_item("curves", chains)?;
     out.set_item("branch_vertices", vertex_array(py, branch_vertices))?;
+    out.set_item("method", r.method)?;
+    out.set_item("reason", r.reason.as_str())?;
+    out.set_item("noise", vertex_array(py, &r.noise))?;
+    out.set_item("outliers", vertex_array(py, &r.outliers))?;
+    let (moved, positions): (Vec<VertexId>, Vec<[f64; 2]>) = r.denoised.iter().copied().unzip();
+    let count = positions.len();
+    let positions = positions
+        .into_iter()
+        .flatten()
+        .collect::<Vec<f64>>()
+        .into_pyarray(py)
+        .reshape([count, 2])?;
+    out.set_item("denoised", (vertex_array(py, &moved), positions))?;
     Ok(out)
 }
 
@@ -338,18 +351,24 @@ impl Triangulation {
         Ok(out)
     }
 
-    /// The crust (Amenta, Bern & Eppstein): a dict of `edges` `(e, 2)`, `curves` (a list of
-    /// `(closed, vertex indices)`) and `branch_vertices`.
-    fn crust<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    /// Curves through the points taken as samples, by `method`: `auto` (measures the
+    /// input and chooses), `crust`, `nn-crust`, `hnn-crust`, `strokes` or `fit`. Returns a
+    /// dict of `edges` `(e, 2)`, `curves` (a list of `(closed, vertex indices)`),
+    /// `branch_vertices`, `method` (the one that ran), `reason` (why), the points left out
+    /// as `noise` and `outliers`, and `denoised`: `(vertices, (k, 2) positions)` of the
+    /// curve vertices the method moved.
+    fn curve<'py>(&self, py: Python<'py>, method: &str) -> PyResult<Bound<'py, PyDict>> {
+        let method = Method::from_name(method).ok_or_else(|| {
+            let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+            PyValueError::new_err(format!(
+                "unknown curve method {method:?}: one of {}",
+                names.join(", ")
+            ))
+        })?;
         let t = &self.inner;
-        let result = py.detach(|| crust(t)).map_err(library_error)?;
-        curves_dict(py, &result)
-    }
-
-    /// The NN-crust (Dey & Kumar), in the same form as `crust`.
-    fn nn_crust<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let t = &self.inner;
-        let result = py.detach(|| nn_crust(t));
+        let result = py
+            .detach(|| reconstruct(t, method))
+            .map_err(library_error)?;
         curves_dict(py, &result)
     }
 }

@@ -33,6 +33,10 @@ def to_frame(table, crs="EPSG:3857"):
         ("alpha_shape", {"optimal": True}),
         ("crust", {}),
         ("nn_crust", {}),
+        ("hnn_crust", {}),
+        ("strokes", {}),
+        ("fit", {}),
+        ("curve", {}),
         ("convex_hull", {}),
     ],
 )

@@ -82,7 +82,7 @@ def test_geoseries_and_geodataframe(rng):
 )
 @pytest.mark.parametrize(
     "function",
-    [outliner.delaunay, outliner.concave_hull, lambda p: outliner.alpha_shape(p, radius=1.0), outliner.crust, outliner.nn_crust, outliner.voronoi],
+    [outliner.delaunay, outliner.concave_hull, lambda p: outliner.alpha_shape(p, radius=1.0), outliner.crust, outliner.nn_crust, outliner.hnn_crust, outliner.strokes, outliner.fit, outliner.curve, outliner.voronoi],
 )
 def test_bad_input_is_a_value_error(bad, message, function):
     with pytest.raises(ValueError, match=None if not message else __import__("re").escape(message)):

@@ -65,3 +65,42 @@ def test_curves(tmp_path, command):
     curves = t.crust() if command == "crust" else t.nn_crust()
     assert cli["edges"] == curves.edges.tolist()
     assert [(c["closed"], c["vertices"]) for c in cli["curves"]] == [(c, v.tolist()) for c, v in curves.curves]
+
+
+def noisy_circles(rng):
+    """Two circles sampled with radial noise: `auto` fits them."""
+    parts = []
+    for n, radius, centre in [(400, 2.0, (0.0, 0.0)), (200, 0.8, (0.3, 0.1))]:
+        angle = np.linspace(0, 2 * np.pi, n, endpoint=False)
+        r = radius * (1 + rng.uniform(-0.04, 0.04, n))
+        parts.append(np.column_stack([centre[0] + r * np.cos(angle), centre[1] + r * np.sin(angle)]))
+    return np.vstack(parts)
+
+
+@pytest.mark.parametrize(
+    "command, method, noisy",
+    [
+        (["hnn-crust"], "hnn-crust", False),
+        (["strokes"], "strokes", False),
+        (["fit"], "fit", True),
+        (["curve"], "auto", False),
+        (["curve"], "auto", True),
+        (["curve", "--method", "strokes"], "strokes", True),
+    ],
+)
+def test_curve_methods(tmp_path, rng, command, method, noisy):
+    points = noisy_circles(rng) if noisy else np.vstack([circle(90, 2.0), circle(45, 0.7, (0.3, 0.1)), [[5.0, 5.0]]])
+    cli = run(tmp_path, points, *command)
+    curves = outliner.Triangulation(points).curve(method)
+    assert cli["edges"] == curves.edges.tolist()
+    assert [(c["closed"], c["vertices"]) for c in cli["curves"]] == [(c, v.tolist()) for c, v in curves.curves]
+    assert cli["stats"]["branch_vertices"] == curves.branch_vertices.tolist()
+    assert cli["parameters"]["method"] == curves.method
+    assert cli["parameters"]["reason"] == curves.reason
+    assert cli["left_out"] == {"noise": curves.noise.tolist(), "outliers": curves.outliers.tolist()}
+    denoised = [(d["vertex"], d["point"]) for d in cli.get("denoised", [])]
+    assert denoised == [(v, p) for v, p in zip(curves.denoised_vertices.tolist(), curves.denoised_points.tolist())]
+    if noisy and method != "strokes":
+        assert curves.method == "fit" and len(curves.noise) > 0 and denoised
+    if not noisy:  # the points on no edge
+        assert curves.outliers.tolist() == sorted(set(range(len(points))) - set(curves.edges.ravel().tolist()))
