@@ -5,6 +5,7 @@ test: tests check behaviour, this measures). Run it alone on the machine:
     python -m venv peer && peer/bin/pip install "shapely<2" "numpy<2" alphashape
     cargo build --release --example library_timing
     python python/bench.py --alphashape-python peer/bin/python     # everything
+    python python/bench.py --only overhead                          # (3) alone
     python python/bench.py --quick --alphashape-python peer/bin/python
 
 Three comparisons, each on the same points in the same run, medians of interleaved runs:
@@ -13,12 +14,18 @@ Three comparisons, each on the same points in the same run, medians of interleav
    shape (``alphashape.alphashape(points)``, which searches its alpha by bisection) at 10⁵;
    a run longer than ``--limit`` seconds is stopped and reported as a lower bound;
 3. the Python call (input checks, the core, index arrays, Shapely geometry) against the
-   Rust library call on the same points (``examples/library_timing.rs``).
+   Rust library call on the same points (``examples/library_timing.rs``, one call per
+   process, timed inside it, so process start and reading the points are not counted), for
+   ``concave_hull`` and ``alpha_shape(optimal=True)`` at 10⁶. Rounds alternate which of the
+   two goes first (ABBA) after a warm-up round of each; the overhead is the median of the
+   rounds' ratios, each ratio taken between two runs next to each other in time, so a
+   change of load on the shared machine moves both.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import statistics
 import subprocess
@@ -41,15 +48,14 @@ def timed(function, *args, **kwargs):
     return (time.perf_counter() - start) * 1e3, result
 
 
-def library_ms(binary: Path, points: np.ndarray, operation: str, parameter: float) -> float:
-    with tempfile.NamedTemporaryFile(suffix=".f64") as file:
-        points.astype("<f8").tofile(file.name)
-        out = subprocess.run(
-            [str(binary), file.name, operation, str(parameter), "1"],
-            capture_output=True,
-            text=True,
-            check=True,
-        )
+def library_ms(binary: Path, points: Path, operation: str, parameter: float) -> float:
+    """One Rust library call on the points stored at `points`, timed inside the binary."""
+    out = subprocess.run(
+        [str(binary), str(points), operation, str(parameter), "1"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     return json.loads(out.stdout)["ms"][0]
 
 
@@ -84,10 +90,38 @@ def median(values):
     return statistics.median(values)
 
 
+def overhead(library: Path, rounds: int, n: int, rng: np.random.Generator) -> list[tuple]:
+    """(name, n, Python medians, Rust medians, median ratio, ratios) for (3)."""
+    points = rng.random((n, 2))
+    calls = [
+        ("concave_hull, λ = 0.1", lambda: outliner.concave_hull(points, ratio=0.1), "chi", 0.1),
+        ("alpha_shape(optimal=True)", lambda: outliner.alpha_shape(points, optimal=True), "alpha-optimal", 0),
+    ]
+    rows = []
+    with tempfile.NamedTemporaryFile(suffix=".f64") as stored:
+        points.astype("<f8").tofile(stored.name)
+        for name, python_call, operation, parameter in calls:
+            rust_call = functools.partial(library_ms, library, Path(stored.name), operation, parameter)
+            python_call(), rust_call()  # warm-up, not counted
+            python, rust = [], []
+            for k in range(rounds):
+                if k % 4 in (0, 3):  # ABBA: Python first in rounds 0 and 3, Rust first in 1 and 2
+                    python.append(timed(python_call)[0])
+                    rust.append(rust_call())
+                else:
+                    rust.append(rust_call())
+                    python.append(timed(python_call)[0])
+            ratios = [p / r for p, r in zip(python, rust)]
+            rows.append((name, n, median(python), median(rust), median(ratios), ratios))
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="10⁵ / 10⁴ points, fewer repeats")
-    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--only", choices=["peers", "overhead"], help="run (1, 2) or (3) alone")
+    parser.add_argument("--repeats", type=int, default=5, help="runs of outliner in (1, 2)")
+    parser.add_argument("--rounds", type=int, default=8, help="interleaved rounds in (3)")
     parser.add_argument("--limit", type=float, default=600.0, help="seconds allowed to alphashape")
     parser.add_argument(
         "--alphashape-python",
@@ -104,24 +138,33 @@ def main() -> None:
     hull_n, alpha_n = (100_000, 10_000) if args.quick else (1_000_000, 100_000)
     repeats = 3 if args.quick else args.repeats
     rng = np.random.default_rng(2026)
-    rows = []
+    if args.only != "overhead":
+        peers(args, hull_n, alpha_n, repeats, rng)
+    if args.only == "peers":
+        return
+    if not args.library.exists():
+        sys.exit(f"{args.library} missing: cargo build --release --example library_timing")
+    print(f"\nPython call against the Rust library call ({args.rounds} interleaved rounds, medians):")
+    for name, n, p, r, ratio, ratios in overhead(args.library, args.rounds, hull_n, rng):
+        spread = f"ratios {min(ratios):.3f}–{max(ratios):.3f}"
+        print(f"{name:28} {n:>9} Python {p:9.1f} ms  Rust {r:9.1f} ms  overhead {100 * (ratio - 1):+5.1f} %  ({spread})")
 
-    # 1. concave_hull against shapely.concave_hull, and the Rust library's time.
+
+def peers(args: argparse.Namespace, hull_n: int, alpha_n: int, repeats: int, rng: np.random.Generator) -> None:
+    """(1) and (2): outliner against Shapely and alphashape."""
+    rows = []
     points = rng.random((hull_n, 2))
     multipoint = shapely.MultiPoint(points)
-    ours, theirs, rust = [], [], []
+    ours, theirs = [], []
     for k in range(repeats):
         ms, hull = timed(outliner.concave_hull, points, ratio=0.1)
         ours.append(ms)
         if k < 2:  # Shapely takes seconds at 10⁶: two runs
             ms, reference = timed(shapely.concave_hull, multipoint, ratio=0.1)
             theirs.append(ms)
-        if args.library.exists():
-            rust.append(library_ms(args.library, points, "chi", 0.1))
     same = shapely.normalize(hull).equals_exact(shapely.normalize(reference), 0)
     rows.append(("concave_hull, λ = 0.1", hull_n, median(ours), "shapely.concave_hull", median(theirs), f"same polygon: {same}"))
 
-    # 2. alpha_shape(optimal=True) against alphashape's optimised shape.
     points = rng.random((alpha_n, 2))
     ours_alpha = []
     for _ in range(repeats):
@@ -134,23 +177,6 @@ def main() -> None:
     print(f"{'operation':28} {'points':>9} {'outliner':>11} {'peer':>24} {'peer time':>12} {'speed-up':>9}  note")
     for name, n, mine, peer, other, note in rows:
         print(f"{name:28} {n:>9} {mine:>9.1f}ms {peer:>24} {other:>10.1f}ms {other / mine:>8.1f}×  {note}")
-
-    # 3. The Python call against the Rust library call, on the points of (1) and (2).
-    if not args.library.exists():
-        print(f"\n{args.library} missing: cargo build --release --example library_timing")
-        return
-    alpha_points = points
-    rust_alpha, python_alpha = [], []
-    for _ in range(repeats):
-        python_alpha.append(timed(outliner.alpha_shape, alpha_points, optimal=True)[0])
-        rust_alpha.append(library_ms(args.library, alpha_points, "alpha-optimal", 0))
-    print("\nPython call against the Rust library call (medians, interleaved):")
-    for name, n, python, library in [
-        ("concave_hull, λ = 0.1", hull_n, ours, rust),
-        ("alpha_shape(optimal=True)", alpha_n, python_alpha, rust_alpha),
-    ]:
-        p, r = median(python), median(library)
-        print(f"{name:28} {n:>9} Python {p:9.1f} ms  Rust {r:9.1f} ms  overhead {100 * (p / r - 1):+5.1f} %")
 
 
 if __name__ == "__main__":

@@ -71,7 +71,7 @@ class AlphaShape:
         alpha_sq: the same as a squared radius (CGAL's and PostGIS's convention).
         polygons: per polygon ``(exterior, [holes])``, each ring an index array into the
             points, the exterior counter-clockwise, holes clockwise, largest area first.
-        triangles: ``(m, 3)`` indices of the shape's triangles.
+        triangles: ``(m, 3)`` indices of the shape's triangles (None when not asked for).
         singular_edges: ``(e, 2)`` indices of the edges on no triangle (general mode).
         isolated_points: indices of the points on no edge nor triangle (general mode).
     """
@@ -82,7 +82,7 @@ class AlphaShape:
         self.alpha_sq: float = raw["alpha_sq"]
         self.radius: float = float(np.sqrt(self.alpha_sq))
         self.polygons: list = raw["polygons"]
-        self.triangles: np.ndarray = raw["triangles"]
+        self.triangles: np.ndarray | None = raw["triangles"]
         self.singular_edges: np.ndarray = raw["singular_edges"]
         self.isolated_points: np.ndarray = raw["isolated_points"]
 
@@ -107,7 +107,7 @@ class ChiShape:
         holes: index arrays of the holes, clockwise.
         length: the edge-length threshold the erosion used.
         edge_lengths: ``(min, max)`` of the Delaunay edge lengths (what ``ratio`` scales).
-        triangles: ``(m, 3)`` indices of the shape's triangles.
+        triangles: ``(m, 3)`` indices of the shape's triangles (None when not asked for).
     """
 
     def __init__(self, points: np.ndarray, raw: dict):
@@ -115,7 +115,7 @@ class ChiShape:
         ((self.exterior, self.holes),) = raw["polygon"]
         self.length: float = raw["length"]
         self.edge_lengths: tuple = tuple(raw["edge_lengths"])
-        self.triangles: np.ndarray = raw["triangles"]
+        self.triangles: np.ndarray | None = raw["triangles"]
 
     @cached_property
     def geometry(self) -> shapely.Polygon:
@@ -299,7 +299,7 @@ class Triangulation:
         """The smallest radius at which the regularized α-shape has at most
         ``components`` regions and covers every point (CGAL's ``find_optimal_alpha``
         conditions, computed exactly)."""
-        return self.alpha_shape(optimal=True, components=components).radius
+        return self.alpha_shape(optimal=True, components=components, triangles=False).radius
 
     def alpha_shape(
         self,
@@ -311,8 +311,11 @@ class Triangulation:
         mode: Literal["regularized", "general"] = "regularized",
         hole_threshold: float = 0.0,
         region_threshold: float = 0.0,
+        triangles: bool = True,
     ) -> AlphaShape:
-        """The α-shape, with its indices; see :func:`alpha_shape`."""
+        """The α-shape, with its indices; see :func:`alpha_shape`. With
+        ``triangles=False`` the triangle list is not made (at 10⁶ points it costs about a
+        tenth of the call)."""
         if sum(x is not None for x in (radius, alpha_sq)) + bool(optimal) != 1:
             raise ValueError("give exactly one of radius=, alpha_sq= and optimal=True")
         if mode not in ("regularized", "general"):
@@ -331,6 +334,7 @@ class Triangulation:
             general,
             float(hole_threshold),
             float(region_threshold),
+            bool(triangles),
         )
         return AlphaShape(self.points, raw, general)
 
@@ -343,6 +347,7 @@ class Triangulation:
         allow_holes: bool = False,
         hole_order: Literal["geos", "jts"] = "geos",
         target_vertices: int | None = None,
+        triangles: bool = True,
     ) -> ChiShape:
         """The χ-shape (concave hull) with its indices; see :func:`concave_hull`.
 
@@ -355,6 +360,8 @@ class Triangulation:
             hole_order: ``"geos"`` seeds holes as GEOS does (shortest edge first, to
                 reproduce Shapely), ``"jts"`` longest first.
             target_vertices: stop eroding when the outline has this many vertices.
+            triangles: whether to list the shape's triangles (at 10⁶ points they cost about
+                a tenth of the call).
         """
         if hole_order not in ("geos", "jts"):
             raise ValueError(f"hole_order must be 'geos' or 'jts', got {hole_order!r}")
@@ -365,6 +372,7 @@ class Triangulation:
             bool(allow_holes),
             hole_order == "geos",
             None if target_vertices is None else int(target_vertices),
+            bool(triangles),
         )
         return ChiShape(self.points, raw)
 
@@ -465,6 +473,7 @@ def alpha_shape(
             mode=mode,
             hole_threshold=hole_threshold,
             region_threshold=region_threshold,
+            triangles=False,
         )
         .geometry
     )
@@ -498,7 +507,7 @@ def concave_hull(
     t = Triangulation(geometry, geographic)
     if t.is_collinear:
         return _degenerate_hull(t)
-    return t.chi_shape(ratio, allow_holes=allow_holes).geometry
+    return t.chi_shape(ratio, allow_holes=allow_holes, triangles=False).geometry
 
 
 def _degenerate_hull(t: Triangulation) -> shapely.Geometry:

@@ -33,6 +33,7 @@ class Triangulation:
         general: bool,
         hole_threshold: float,
         region_threshold: float,
+        with_triangles: bool,
     ) -> dict[str, object]: ...
     def chi_shape(
         self,
@@ -42,6 +43,7 @@ class Triangulation:
         allow_holes: bool,
         geos_holes: bool,
         target_vertices: int | None,
+        with_triangles: bool,
     ) -> dict[str, object]: ...
     def curve(self, method: str) -> dict[str, object]: ...
 

@@ -37,13 +37,13 @@ fn index(v: VertexId) -> i64 {
     v.index() as i64
 }
 
+/// Rows as a `(count, K)` array, handed to NumPy without a copy.
 fn index_array<'py, const K: usize>(
     py: Python<'py>,
-    rows: impl IntoIterator<Item = [i64; K]>,
+    rows: Vec<[i64; K]>,
 ) -> PyResult<Bound<'py, PyArray2<i64>>> {
-    let flat: Vec<i64> = rows.into_iter().flatten().collect();
-    let count = flat.len() / K;
-    flat.into_pyarray(py).reshape([count, K])
+    let count = rows.len();
+    rows.into_flattened().into_pyarray(py).reshape([count, K])
 }
 
 fn vertex_array<'py>(py: Python<'py>, vertices: &[VertexId]) -> IndexArray<'py> {
@@ -79,7 +79,14 @@ fn curves_dict<'py>(py: Python<'py>, r: &CurveResult) -> PyResult<Bound<'py, PyD
     let out = PyDict::new(py);
     out.set_item(
         "edges",
-        index_array(py, r.reconstruction.edges.iter().map(|e| e.map(index)))?,
+        index_array(
+            py,
+            r.reconstruction
+                .edges
+                .iter()
+                .map(|e| e.map(index))
+                .collect(),
+        )?,
     )?;
     let chains: Vec<(bool, IndexArray<'py>)> = curves
         .iter()
@@ -190,7 +197,7 @@ impl Triangulation {
     /// `(d, 2)` rows `[merged, kept]`: point `merged` repeats point `kept`.
     fn duplicates<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<i64>>> {
         let rows = self.inner.duplicates().iter().map(|d| d.map(|i| i as i64));
-        index_array(py, rows)
+        index_array(py, rows.collect())
     }
 
     /// The Voronoi cell of every input point clipped to the box `(xmin, ymin, xmax, ymax)`,
@@ -243,9 +250,10 @@ impl Triangulation {
 
     /// The α-shape at squared radius `alpha_sq`, or at the optimal radius for
     /// `components` regions when `alpha_sq` is None. Returns a dict: `alpha_sq` (the one
-    /// used), `polygons`, `triangles` (rows of `simplices`' form), `singular_edges`,
-    /// `isolated_points`.
-    #[pyo3(signature = (alpha_sq, components, general, hole_threshold, region_threshold))]
+    /// used), `polygons`, `triangles` (rows of `simplices`' form; None unless
+    /// `with_triangles`), `singular_edges`, `isolated_points`.
+    #[pyo3(signature = (alpha_sq, components, general, hole_threshold, region_threshold, with_triangles))]
+    #[allow(clippy::too_many_arguments)]
     fn alpha_shape<'py>(
         &self,
         py: Python<'py>,
@@ -254,6 +262,7 @@ impl Triangulation {
         general: bool,
         hole_threshold: f64,
         region_threshold: f64,
+        with_triangles: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let t = &self.inner;
         let options = AlphaOptions::default()
@@ -272,11 +281,13 @@ impl Triangulation {
                     None => filtration.optimal_radius(components)?,
                 };
                 let shape = filtration.shape(radius, &options)?;
-                let triangles: Vec<[i64; 3]> = shape
-                    .triangles
-                    .iter()
-                    .map(|&tri| t.corners(tri).map(index))
-                    .collect();
+                let triangles: Option<Vec<[i64; 3]>> = with_triangles.then(|| {
+                    shape
+                        .triangles
+                        .iter()
+                        .map(|&tri| t.corners(tri).map(index))
+                        .collect()
+                });
                 let singular: Vec<[i64; 2]> =
                     shape.singular_edges.iter().map(|e| e.map(index)).collect();
                 Ok((
@@ -291,7 +302,10 @@ impl Triangulation {
         let out = PyDict::new(py);
         out.set_item("alpha_sq", radius.squared())?;
         out.set_item("polygons", polygon_list(py, &polygons)?)?;
-        out.set_item("triangles", index_array(py, triangles)?)?;
+        out.set_item(
+            "triangles",
+            triangles.map(|r| index_array(py, r)).transpose()?,
+        )?;
         out.set_item("singular_edges", index_array(py, singular)?)?;
         out.set_item("isolated_points", vertex_array(py, &isolated))?;
         Ok(out)
@@ -301,8 +315,8 @@ impl Triangulation {
     /// (none: ratio 0), holes if `allow_holes` (seeded shortest edge first, as GEOS does,
     /// when `geos_holes`), stopping at `target_vertices` boundary vertices if given.
     /// Returns a dict: `polygon` (`[exterior, holes]`), `length`, `edge_lengths`,
-    /// `triangles`.
-    #[pyo3(signature = (ratio, length, grid_factor, allow_holes, geos_holes, target_vertices))]
+    /// `triangles` (None unless `with_triangles`).
+    #[pyo3(signature = (ratio, length, grid_factor, allow_holes, geos_holes, target_vertices, with_triangles))]
     #[allow(clippy::too_many_arguments)]
     fn chi_shape<'py>(
         &self,
@@ -313,6 +327,7 @@ impl Triangulation {
         allow_holes: bool,
         geos_holes: bool,
         target_vertices: Option<usize>,
+        with_triangles: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let mut options = ChiOptions::default().allow_holes(allow_holes);
         match (ratio, length, grid_factor) {
@@ -333,13 +348,18 @@ impl Triangulation {
             options = options.target_vertices(k);
         }
         let t = &self.inner;
-        let shape = py
-            .detach(|| chi_shape(t, &options))
-            .map_err(library_error)?;
-        let triangles: Vec<[i64; 3]> = shape
-            .triangles()
-            .map(|tri| t.corners(tri).map(index))
-            .collect();
+        let (shape, triangles) = py
+            .detach(|| {
+                let shape = chi_shape(t, &options)?;
+                let triangles: Option<Vec<[i64; 3]>> = with_triangles.then(|| {
+                    shape
+                        .triangles()
+                        .map(|tri| t.corners(tri).map(index))
+                        .collect()
+                });
+                Ok((shape, triangles))
+            })
+            .map_err(|e: outliner::reconstruct::chi::ChiError| library_error(e))?;
         let out = PyDict::new(py);
         out.set_item(
             "polygon",
@@ -347,7 +367,10 @@ impl Triangulation {
         )?;
         out.set_item("length", shape.length)?;
         out.set_item("edge_lengths", shape.edge_lengths)?;
-        out.set_item("triangles", index_array(py, triangles)?)?;
+        out.set_item(
+            "triangles",
+            triangles.map(|r| index_array(py, r)).transpose()?,
+        )?;
         Ok(out)
     }
 

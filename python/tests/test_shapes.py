@@ -64,6 +64,8 @@ def test_chi_shape_details(rng):
     assert len(fewer.exterior) == 50
     by_length = t.chi_shape(length=chi.length)
     assert by_length.geometry.equals_exact(chi.geometry, 0)
+    unlisted = t.chi_shape(0.1, triangles=False)
+    assert unlisted.triangles is None and unlisted.geometry.equals_exact(chi.geometry, 0)
     with pytest.raises(ValueError, match="at most one"):
         t.chi_shape(0.1, length=1.0)
     with pytest.raises(ValueError):
@@ -77,6 +79,9 @@ def test_alpha_shape_of_a_grid_with_a_missing_centre():
     assert shape.geom_type == "MultiPolygon" and len(shape.geoms) == 1
     assert len(shape.geoms[0].interiors) == 1
     assert shape.area == pytest.approx(14.0)
+    listed = outliner.Triangulation(points).alpha_shape(alpha_sq=0.5)
+    assert len(listed.triangles) == 28 and listed.geometry.equals_exact(shape, 0)
+    assert outliner.Triangulation(points).alpha_shape(alpha_sq=0.5, triangles=False).triangles is None
     assert outliner.optimal_radius(points) == pytest.approx(np.sqrt(0.5))
     assert outliner.alpha_shape(points, radius=np.sqrt(0.5)).equals_exact(shape, 0)
     filled = outliner.alpha_shape(points, alpha_sq=0.5, hole_threshold=2.0)
