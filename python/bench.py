@@ -19,7 +19,8 @@ Three comparisons, each on the same points in the same run, medians of interleav
    ``concave_hull`` and ``alpha_shape(optimal=True)`` at 10⁶. Rounds alternate which of the
    two goes first (ABBA) after a warm-up round of each; the overhead is the median of the
    rounds' ratios, each ratio taken between two runs next to each other in time, so a
-   change of load on the shared machine moves both.
+   change of load on the shared machine moves both (the ratio of the fastest runs, the
+   ones least disturbed, is printed beside it).
 """
 
 from __future__ import annotations
@@ -91,7 +92,7 @@ def median(values):
 
 
 def overhead(library: Path, rounds: int, n: int, rng: np.random.Generator) -> list[tuple]:
-    """(name, n, Python medians, Rust medians, median ratio, ratios) for (3)."""
+    """(3): per operation (name, n, Python ms, Rust ms, per-round ratios), round by round."""
     points = rng.random((n, 2))
     calls = [
         ("concave_hull, λ = 0.1", lambda: outliner.concave_hull(points, ratio=0.1), "chi", 0.1),
@@ -111,8 +112,7 @@ def overhead(library: Path, rounds: int, n: int, rng: np.random.Generator) -> li
                 else:
                     rust.append(rust_call())
                     python.append(timed(python_call)[0])
-            ratios = [p / r for p, r in zip(python, rust)]
-            rows.append((name, n, median(python), median(rust), median(ratios), ratios))
+            rows.append((name, n, python, rust, [p / r for p, r in zip(python, rust)]))
     return rows
 
 
@@ -145,9 +145,13 @@ def main() -> None:
     if not args.library.exists():
         sys.exit(f"{args.library} missing: cargo build --release --example library_timing")
     print(f"\nPython call against the Rust library call ({args.rounds} interleaved rounds, medians):")
-    for name, n, p, r, ratio, ratios in overhead(args.library, args.rounds, hull_n, rng):
-        spread = f"ratios {min(ratios):.3f}–{max(ratios):.3f}"
-        print(f"{name:28} {n:>9} Python {p:9.1f} ms  Rust {r:9.1f} ms  overhead {100 * (ratio - 1):+5.1f} %  ({spread})")
+    for name, n, python, rust, ratios in overhead(args.library, args.rounds, hull_n, rng):
+        p, r, ratio = median(python), median(rust), median(ratios)
+        fastest = min(python) / min(rust) - 1
+        print(
+            f"{name:28} {n:>9} Python {p:9.1f} ms  Rust {r:9.1f} ms  overhead {100 * (ratio - 1):+5.1f} %"
+            f"  (round ratios {min(ratios):.3f}–{max(ratios):.3f}; fastest runs {100 * fastest:+5.1f} %)"
+        )
 
 
 def peers(args: argparse.Namespace, hull_n: int, alpha_n: int, repeats: int, rng: np.random.Generator) -> None:
