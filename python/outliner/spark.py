@@ -35,18 +35,10 @@ def by_group(
     y: str = "y",
     **params: Any,
 ) -> Any:
-    """One shape per group of a Spark DataFrame of points (lazy).
-
-    Args:
-        frame: a Spark DataFrame with the key column(s) and the coordinate columns.
-        method, params: as in :func:`outliner.groups.by_group`.
-        by: the key column or columns.
-        x, y: the coordinate columns.
-
-    Returns:
-        A Spark DataFrame with the key column(s) and ``geometry`` (WKB, binary), one row per
-        group.
-    """
+    """One shape per group of a Spark DataFrame of points (lazy), with the arguments of
+    :func:`outliner.dask.by_group`: a Spark DataFrame with the key column(s) ``by`` and the
+    coordinate columns ``x``, ``y`` in, a Spark DataFrame with the key column(s) and
+    ``geometry`` (WKB, binary) out, one row per group."""
     from pyspark.sql.types import BinaryType, StructField, StructType
 
     method_function(method)  # an unknown method fails now, not on a worker
