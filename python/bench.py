@@ -3,7 +3,7 @@ test: tests check behaviour, this measures). Run it alone on the machine:
 
     pip install .
     python -m venv peer && peer/bin/pip install "shapely<2" "numpy<2" alphashape
-    cargo build --release --example library_timing
+    cargo build --release -p outliner --features parallel --example library_timing  # as the package
     python python/bench.py --alphashape-python peer/bin/python     # everything
     python python/bench.py --only overhead                          # (3) alone
     python python/bench.py --quick --alphashape-python peer/bin/python
@@ -143,7 +143,7 @@ def main() -> None:
     if args.only == "peers":
         return
     if not args.library.exists():
-        sys.exit(f"{args.library} missing: cargo build --release --example library_timing")
+        sys.exit(f"{args.library} missing: cargo build --release -p outliner --features parallel --example library_timing")
     print(f"\nPython call against the Rust library call ({args.rounds} interleaved rounds, medians):")
     for name, n, python, rust, ratios in overhead(args.library, args.rounds, hull_n, rng):
         p, r, ratio = median(python), median(rust), median(ratios)
