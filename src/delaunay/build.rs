@@ -2,7 +2,7 @@
 //! seeds' edge-flip algorithm (a sweep triangulation, then flips until every edge is
 //! legal). Both end in [`Built`], with vertices renumbered to input indices.
 
-use super::ids::{HalfEdgeId, TriangleId, VertexId};
+use super::ids::{HalfEdgeId, VertexId};
 use super::mesh::{Flips, Mesh};
 use super::order::{InsertionOrder, Plan};
 use crate::geometry::{Orientation, Point, lexicographic, orientation};
@@ -32,55 +32,13 @@ pub(crate) fn by_edge_flips(points: &[Point]) -> Built {
     if let Some((mesh, vertex_edge)) = built.mesh.as_mut() {
         flip_until_legal(mesh);
         // Flips move origins between half-edge slots: note the outgoing edges afresh.
-        *vertex_edge = outgoing_of_origins(mesh, points.len());
+        for (h, v) in mesh.topology.origins.iter().enumerate() {
+            if !v.is_ghost() {
+                vertex_edge[v.index()] = HalfEdgeId(h as u32);
+            }
+        }
     }
     built
-}
-
-/// A finished planar `mesh` (with its `duplicates`) and `extra` points inserted into a
-/// copy of it, point `extra[k]` becoming vertex `n + k` (`n` the mesh's point count) and
-/// its walk starting at triangle `starts[k]` of the mesh. The result is the triangulation
-/// of all the points whatever the starts (the mesh is a function of the point set); near
-/// starts make it fast.
-pub(crate) fn extended(
-    mesh: &Mesh,
-    duplicates: &[[usize; 2]],
-    extra: &[Point],
-    starts: &[TriangleId],
-) -> Built {
-    let n = mesh.points.len();
-    let triangles = mesh.topology.triangle_count();
-    let mut grown = mesh.with_points(extra);
-    let mut duplicates = duplicates.to_vec();
-    for k in 0..extra.len() {
-        let start = starts
-            .get(k)
-            .copied()
-            .filter(|t| t.index() < triangles)
-            .unwrap_or(TriangleId(0));
-        // Every vertex already in the mesh has a smaller index and names its group.
-        if let Err(existing) = grown.insert(VertexId((n + k) as u32), start, Flips::Delaunay) {
-            duplicates.push([n + k, existing.index()]);
-        }
-    }
-    let vertex_edge = outgoing_of_origins(&grown, n + extra.len());
-    Built {
-        mesh: Some((grown, vertex_edge)),
-        chain: Vec::new(),
-        duplicates,
-    }
-}
-
-/// One outgoing half-edge per vertex, read from the origins ([`HalfEdgeId::NONE`] for a
-/// vertex in no triangle: a duplicate).
-fn outgoing_of_origins(mesh: &Mesh, vertices: usize) -> Vec<HalfEdgeId> {
-    let mut vertex_edge = vec![HalfEdgeId::NONE; vertices];
-    for (h, v) in mesh.topology.origins.iter().enumerate() {
-        if !v.is_ghost() {
-            vertex_edge[v.index()] = HalfEdgeId(h as u32);
-        }
-    }
-    vertex_edge
 }
 
 /// Inserts the points in the plan's order (input indices), each walk starting at a

@@ -45,22 +45,6 @@ impl Mesh {
         }
     }
 
-    /// A copy of this finished mesh with `extra` appended to its points (ids from
-    /// `points.len()` on), not inserted yet, and room for the triangles they will add.
-    pub(crate) fn with_points(&self, extra: &[Point]) -> Mesh {
-        let mut topology = self.topology.clone();
-        topology.origins.reserve(6 * extra.len());
-        topology.twins.reserve(6 * extra.len());
-        let mut points = Vec::with_capacity(self.points.len() + extra.len());
-        points.extend_from_slice(&self.points);
-        points.extend_from_slice(extra);
-        Mesh {
-            topology,
-            points,
-            stack: Vec::new(),
-        }
-    }
-
     /// The mesh of collinear `points`: no triangles.
     pub(crate) fn without_triangles(points: Vec<Point>) -> Mesh {
         Mesh {

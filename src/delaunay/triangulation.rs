@@ -159,29 +159,6 @@ impl Triangulation {
         Ok(Self::from_built(points, build::by_edge_flips(points)))
     }
 
-    /// The triangulation of these points followed by `extra` (point `extra[k]` gets index
-    /// `points().len() + k`), made by inserting `extra` into a copy of this one, the walk
-    /// locating `extra[k]` starting at triangle `starts[k]` of this triangulation. The
-    /// result is the same as [`Triangulation::new`] on all the points; starts near the
-    /// points make it faster than building anew.
-    pub(crate) fn with_points_added(
-        &self,
-        extra: &[Point],
-        starts: &[TriangleId],
-    ) -> Result<Triangulation, TriangulationError> {
-        let all = [self.points(), extra].concat();
-        check_input(&all)?;
-        Ok(match &self.layout {
-            Layout::Collinear { .. } => {
-                Self::from_built(&all, build::incremental(&all, InsertionOrder::default()))
-            }
-            Layout::Planar { .. } => {
-                let built = build::extended(&self.mesh, &self.duplicates, extra, starts);
-                Self::from_built(&all, built)
-            }
-        })
-    }
-
     fn from_built(points: &[Point], built: Built) -> Triangulation {
         let Built {
             mesh,
@@ -509,33 +486,6 @@ fn planar_hull(mesh: &Mesh) -> Vec<VertexId> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Points added to a finished triangulation, from any walk starts, give the
-    /// triangulation of all the points, duplicates named as [`Triangulation::new`] names
-    /// them.
-    #[test]
-    fn added_points_give_the_triangulation_of_all() {
-        let mut points = crate::synth::clouds::grid(400);
-        points.push(points[7]);
-        let extra: Vec<Point> = crate::synth::clouds::uniform(300, 3)
-            .into_iter()
-            .map(|[x, y]| [20.0 * x - 1.0, 20.0 * y - 1.0])
-            .chain([points[3], points[7], [0.5, 0.5], [0.5, 0.5], [-40.0, 9.0]])
-            .collect();
-        let base = Triangulation::new(&points).unwrap();
-        let near: Vec<TriangleId> = (0..extra.len())
-            .map(|k| TriangleId((k * 7 % base.triangle_count()) as u32))
-            .collect();
-        for starts in [near, Vec::new()] {
-            let grown = base.with_points_added(&extra, &starts).unwrap();
-            grown.validate().unwrap();
-            let all = [points.as_slice(), &extra].concat();
-            let fresh = Triangulation::new(&all).unwrap();
-            assert_eq!(grown.sorted_triangles(), fresh.sorted_triangles());
-            assert_eq!(grown.duplicates(), fresh.duplicates());
-            assert_eq!(grown.hull(), fresh.hull());
-        }
-    }
 
     /// The edge-flip constructor moves origins between half-edge slots after the outgoing
     /// half-edges were first noted; each vertex's must still leave it.

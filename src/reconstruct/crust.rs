@@ -5,7 +5,7 @@
 //! [`nn_crust`](super::nn_crust).
 
 use super::boundary::{Curves, curves};
-use crate::delaunay::{TriangleId, Triangulation, TriangulationError, VertexId};
+use crate::delaunay::{Triangulation, TriangulationError, VertexId};
 use crate::geometry::Point;
 use crate::parallel;
 
@@ -211,41 +211,47 @@ pub fn crust_report(t: &Triangulation) -> Result<CrustReport, CrustError> {
 }
 
 /// The crust of the samples of `t` (not collinear) with `vertices` for their Voronoi
-/// vertices, in the order of [`Triangulation::triangle_ids`].
-///
-/// DT(S ∪ V) is DT(S) with the Voronoi vertices inserted, each walk starting at the
-/// triangle it is the circumcenter of: no second sort, and short walks.
+/// vertices.
 fn with_vertices(t: &Triangulation, vertices: &[Point]) -> Result<CrustReport, CrustError> {
-    let mut extra: Vec<Point> = Vec::with_capacity(vertices.len());
-    let mut starts: Vec<TriangleId> = Vec::with_capacity(vertices.len());
+    let samples: Vec<VertexId> = (0..t.points().len())
+        .filter(|&i| t.is_vertex(i))
+        .map(VertexId::from_index)
+        .collect();
+    // Every point of S ∪ V with its role: `Some(sample)` or `None` for a Voronoi vertex.
+    let mut points: Vec<Point> = Vec::with_capacity(samples.len() + vertices.len());
+    let mut role: Vec<Option<VertexId>> = Vec::with_capacity(points.capacity());
+    for &v in &samples {
+        points.push(t.point(v));
+        role.push(Some(v));
+    }
     let mut unrepresentable = 0;
-    for (tri, &v) in t.triangle_ids().zip(vertices) {
+    for &v in vertices {
         if v.iter().all(|c| c.is_finite()) {
-            extra.push(v);
-            starts.push(tri);
+            points.push(v);
+            role.push(None);
         } else {
             unrepresentable += 1;
         }
     }
-    let both = t
-        .with_points_added(&extra, &starts)
-        .map_err(CrustError::Triangulation)?;
-    // Points below `samples` are the samples, with their own indices. A Voronoi vertex
-    // that coincides with a point inserted before it is merged onto that point: a sample
-    // (the samples come first) or an earlier Voronoi vertex. The samples' own duplicates
-    // come first in the list.
-    let samples = t.points().len();
+    let both = Triangulation::new(&points).map_err(CrustError::Triangulation)?;
+    // A sample that coincides with a Voronoi vertex is merged with it; the samples come
+    // first, so the sample is kept, but whichever is kept, the vertex that stands for both
+    // is the sample.
+    for &[merged, kept] in both.duplicates() {
+        if let Some(sample) = role[merged] {
+            role[kept] = Some(sample);
+        }
+    }
     let (mut on_samples, mut coincident) = (0, 0);
-    for &[_, kept] in &both.duplicates()[t.duplicates().len()..] {
-        if kept < samples {
-            on_samples += 1;
-        } else {
-            coincident += 1;
+    for &[merged, kept] in both.duplicates() {
+        match (role[merged], role[kept]) {
+            (None, None) => coincident += 1,
+            _ => on_samples += 1,
         }
     }
     let edges: Vec<[VertexId; 2]> = both
         .edges()
-        .filter(|e| e.iter().all(|v| v.index() < samples))
+        .filter_map(|[a, b]| Some([role[a.index()]?, role[b.index()]?]))
         .collect();
     Ok(CrustReport {
         reconstruction: CurveReconstruction::from_edges(edges),
