@@ -1,132 +1,472 @@
-//! Every curve method on the development set of real samples (drawings, scans, noisy
-//! outlines, sparse shapes with sharp corners), each input shuffled, scored against its
-//! truth: exact recovery and right topology (one simple curve per true curve, in order),
-//! with the pooled counts per method at the end.
+//! Every curve method on a large evaluation of real and generated samples, each input
+//! shuffled, scored against its truth: exact recovery and right topology (one simple curve
+//! per true curve, in order), pooled per kind of input and per method.
 //!
 //! ```text
-//! cargo run --release --example curves_eval -- [DATA_DIR]   # default ../shared/data/external/curves
+//! cargo run --release --example curves_eval -- [--sets] [--pictures DIR] [--data DIR]
 //! ```
 //!
-//! The set is GPL material kept outside the repository (each `NAME.txt` has one `x y` per
-//! line, `NAME.truth.json` its curves as `{"curves": [{"closed": bool, "vertices": [..]}]}`);
-//! the example says so and exits when it is absent. Each set is run under two shuffles, and
-//! the `stable` column says whether both gave the same edges. A picture of every result
-//! that is not exact goes to `OUTPUT_DIR` (second argument, default
-//! /tmp/outliner-curves-eval): `SET-METHOD.png`.
+//! The kinds:
+//! - `dev`: the development set of real samples (drawings, scans, noisy outlines, sparse
+//!   shapes), read from `DIR/curves` (default `../shared/data/external`): `NAME.txt` with one
+//!   `x y` per line and `NAME.truth.json` with `{"curves": [{"closed", "vertices"}]}`.
+//! - `clean`: ε-samples (ε 0.2–0.5) of the smooth closed catalogue shapes.
+//! - `drawing`: the SVG drawings of `DIR/sampling2d`, sampled clean (ε 0.33 where smooth,
+//!   evenly otherwise): open strokes, closed outlines, curves that touch.
+//! - `noise`: even samples of closed shapes and drawings with Gaussian noise of 0.25–2×
+//!   the sample spacing.
+//! - `corners`: sparse polygons with sharp corners (2–4 samples per side, corners sampled).
+//! - `staircase`: pixel outlines of disks, stretched.
+//! - `open`: open catalogue curves, ε-sampled and sparse.
+//! - `junction`: T-junctions at 45–135°.
+//! - `band`: thick bands of points (a scanned stroke) around a curve; the truth orders them
+//!   along the centre line, so only the right topology can be reached.
+//!
+//! The external data are GPL material kept outside the repository: kinds whose files are
+//! absent are skipped (and said so). With `--sets` every set's score is printed; with
+//! `--pictures DIR` a picture of every result that is not exact goes to `DIR/SET-METHOD.png`.
+//! Each set is also run under a second shuffle, and a method whose edges differ between the
+//! two is counted in the `unstable` column.
 
-use outliner::delaunay::{Triangulation, VertexId};
+use outliner::delaunay::Triangulation;
 use outliner::geometry::Point;
-use outliner::reconstruct::crust::CurveReconstruction;
 use outliner::reconstruct::curve::{Method, reconstruct};
 use outliner::render::{CurveOverlays, Scene, png};
-use outliner::synth::sample::{TrueCurve, Truth};
+use outliner::synth::drawn::{staircase_disk, t_junction};
+use outliner::synth::sample::{CurveSampling, Sample, TrueCurve, Truth, sample_curves};
 use outliner::synth::score::score_curves;
-use rand::SeedableRng;
+use outliner::synth::shapes::{self, Shape, ShapeKind};
+use outliner::synth::svg::shape_from_svg;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
+use rand::{RngExt, SeedableRng};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+/// One evaluation set.
+struct Case {
+    kind: &'static str,
+    name: String,
+    points: Vec<Point>,
+    truth: Truth,
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let dir = std::env::args().nth(1).map_or_else(
-        || PathBuf::from("../shared/data/external/curves"),
-        PathBuf::from,
-    );
-    let Ok(listing) = std::fs::read_dir(&dir) else {
-        println!("no development set at {}: skipped", dir.display());
-        return Ok(());
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let value = |flag: &str| {
+        args.iter()
+            .position(|a| a == flag)
+            .and_then(|i| args.get(i + 1))
+            .map(PathBuf::from)
     };
-    let pictures = std::env::args()
-        .nth(2)
-        .map_or_else(|| PathBuf::from("/tmp/outliner-curves-eval"), PathBuf::from);
-    std::fs::create_dir_all(&pictures)?;
-    let mut names: Vec<String> = listing
-        .filter_map(|e| e.ok()?.file_name().into_string().ok())
-        .filter_map(|f| f.strip_suffix(".truth.json").map(str::to_owned))
-        .collect();
-    names.sort();
-    println!(
-        "{:<14} {:>5} {:<10} {:>6} {:>6} {:>9} {:>7} {:>6} {:>7} {:>7} {:>7}",
-        "set",
-        "n",
-        "method",
-        "exact",
-        "right",
-        "precision",
-        "recall",
-        "comp",
-        "branch",
-        "left",
-        "stable"
-    );
-    let mut pooled: Vec<(Method, usize, usize)> = Method::ALL.iter().map(|&m| (m, 0, 0)).collect();
-    for name in &names {
-        let (points, truth) = load(&dir, name)?;
-        {
-            let t = Triangulation::new(&points)?;
-            let edges = truth
-                .edges
-                .iter()
-                .map(|e| e.map(VertexId::from_index))
-                .collect();
-            let r = CurveReconstruction::from_edges(edges);
-            let scene = Scene::curves(&t, &r.curves, CurveOverlays::default());
-            png::save(&scene, 900, 900, pictures.join(format!("{name}-truth.png")))?;
-        }
-        let shuffles = [shuffled(&points, &truth, 1), shuffled(&points, &truth, 2)];
-        for entry in &mut pooled {
-            let method = entry.0;
-            let mut edges_in_file_order = Vec::new();
-            let mut first = None;
-            for (points, truth, order) in &shuffles {
-                let t = Triangulation::new(points)?;
-                let r = reconstruct(&t, method)?;
-                let mut back: Vec<[usize; 2]> = r
-                    .reconstruction
-                    .index_edges()
-                    .iter()
+    let data = value("--data").unwrap_or_else(|| PathBuf::from("../shared/data/external"));
+    let pictures = value("--pictures");
+    let per_set = args.iter().any(|a| a == "--sets");
+    if let Some(dir) = &pictures {
+        std::fs::create_dir_all(dir)?;
+    }
+    let mut cases = Vec::new();
+    dev(&data.join("curves"), &mut cases)?;
+    clean(&mut cases)?;
+    drawings(&data.join("sampling2d"), &mut cases)?;
+    noisy(&data.join("sampling2d"), &mut cases)?;
+    corners(&mut cases);
+    staircases(&mut cases);
+    open(&mut cases)?;
+    junctions(&mut cases);
+    bands(&mut cases);
+    let mut kinds: Vec<&str> = cases.iter().map(|c| c.kind).collect();
+    kinds.dedup();
+    // (kind, method) -> (sets, exact, right, unstable)
+    let mut table: BTreeMap<(&str, &str), [usize; 4]> = BTreeMap::new();
+    if per_set {
+        println!(
+            "{:<10} {:<28} {:>5} {:<10} {:>5} {:>5} {:>6} {:>6} {:>5} {:>6} {:>5}  reason",
+            "kind",
+            "set",
+            "n",
+            "method",
+            "exact",
+            "right",
+            "prec",
+            "recall",
+            "comp",
+            "branch",
+            "left"
+        );
+    }
+    for case in &cases {
+        let (points, truth, _) = shuffled(&case.points, &case.truth, 1);
+        let (again, _, order) = shuffled(&case.points, &case.truth, 2);
+        let (t, t2) = (Triangulation::new(&points)?, Triangulation::new(&again)?);
+        let (_, _, first_order) = shuffled(&case.points, &case.truth, 1);
+        for method in Method::ALL {
+            let r = reconstruct(&t, method)?;
+            let s = score_curves(&truth, &r.reconstruction.index_edges());
+            let in_file = |edges: Vec<[usize; 2]>, order: &[usize]| {
+                let mut e: Vec<[usize; 2]> = edges
+                    .into_iter()
                     .map(|e| {
                         let [a, b] = e.map(|i| order[i]);
                         [a.min(b), a.max(b)]
                     })
                     .collect();
-                back.sort_unstable();
-                edges_in_file_order.push(back);
-                if first.is_none() {
-                    first = Some((score_curves(truth, &r.reconstruction.index_edges()), r));
-                }
+                e.sort_unstable();
+                e
+            };
+            let other = reconstruct(&t2, method)?;
+            let stable = in_file(r.reconstruction.index_edges(), &first_order)
+                == in_file(other.reconstruction.index_edges(), &order);
+            let row = table.entry((case.kind, method.name())).or_default();
+            row[0] += 1;
+            row[1] += usize::from(s.is_exact());
+            row[2] += usize::from(s.topology_right());
+            row[3] += usize::from(!stable);
+            if per_set {
+                println!(
+                    "{:<10} {:<28} {:>5} {:<10} {:>5} {:>5} {:>6.3} {:>6.3} {:>5} {:>6} {:>5}  {}",
+                    case.kind,
+                    case.name,
+                    points.len(),
+                    method.name(),
+                    u8::from(s.is_exact()),
+                    u8::from(s.topology_right()),
+                    s.precision,
+                    s.recall,
+                    s.components,
+                    s.branch_vertices,
+                    r.noise.len() + r.outliers.len(),
+                    if method == Method::Auto {
+                        format!("{}: {}", r.method, r.reason)
+                    } else {
+                        String::new()
+                    }
+                );
             }
-            let (s, r) = first.expect("two shuffles");
-            if !s.is_exact() {
-                let t = Triangulation::new(&shuffles[0].0)?;
+            if let Some(dir) = &pictures
+                && !s.is_exact()
+            {
                 let scene = Scene::curves(&t, &r.reconstruction.curves, CurveOverlays::default());
-                let file = pictures.join(format!("{name}-{}.png", method.name()));
-                png::save(&scene, 900, 900, &file)?;
+                let file = dir.join(format!("{}-{}.png", case.name, method.name()));
+                png::save(&scene, 700, 700, &file)?;
             }
-            let stable = edges_in_file_order[0] == edges_in_file_order[1];
-            entry.1 += usize::from(s.is_exact());
-            entry.2 += usize::from(s.topology_right());
-            println!(
-                "{:<14} {:>5} {:<10} {:>6} {:>6} {:>9.3} {:>7.3} {:>6} {:>7} {:>7} {:>7}",
-                name,
-                points.len(),
-                method.name(),
-                s.is_exact(),
-                s.topology_right(),
-                s.precision,
-                s.recall,
-                s.components,
-                s.branch_vertices,
-                r.noise.len() + r.outliers.len(),
-                stable
+        }
+    }
+    let methods: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+    println!(
+        "\nexact / right topology per kind (sets shuffled); unstable = edges changed with the order"
+    );
+    print!("{:<10} {:>5}", "kind", "sets");
+    for m in &methods {
+        print!(" {m:>11}");
+    }
+    println!();
+    let mut total: BTreeMap<&str, [usize; 4]> = BTreeMap::new();
+    for kind in &kinds {
+        let sets = table[&(*kind, methods[0])][0];
+        print!("{kind:<10} {sets:>5}");
+        for m in &methods {
+            let row = table[&(*kind, *m)];
+            print!(" {:>11}", format!("{}/{}", row[1], row[2]));
+            let t = total.entry(m).or_default();
+            for i in 0..4 {
+                t[i] += row[i];
+            }
+        }
+        println!();
+    }
+    print!("{:<10} {:>5}", "all", total[methods[0]][0]);
+    for m in &methods {
+        let t = total[m];
+        print!(" {:>11}", format!("{}/{}", t[1], t[2]));
+    }
+    println!();
+    print!("{:<10} {:>5}", "unstable", "");
+    for m in &methods {
+        print!(" {:>11}", total[m][3]);
+    }
+    println!();
+    Ok(())
+}
+
+/// The development set: every `NAME.truth.json` with its `NAME.txt` in `dir`.
+fn dev(dir: &Path, cases: &mut Vec<Case>) -> Result<(), Box<dyn std::error::Error>> {
+    let Ok(listing) = std::fs::read_dir(dir) else {
+        println!("no development set at {}: kind dev skipped", dir.display());
+        return Ok(());
+    };
+    let mut names: Vec<String> = listing
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter_map(|f| f.strip_suffix(".truth.json").map(str::to_owned))
+        .collect();
+    names.sort();
+    for name in names {
+        let (points, truth) = load(dir, &name)?;
+        cases.push(Case {
+            kind: "dev",
+            name,
+            points,
+            truth,
+        });
+    }
+    Ok(())
+}
+
+fn push(cases: &mut Vec<Case>, kind: &'static str, name: String, s: Sample) {
+    cases.push(Case {
+        kind,
+        name,
+        points: s.points,
+        truth: s.truth,
+    });
+}
+
+fn names(kind: ShapeKind) -> Vec<&'static str> {
+    shapes::catalogue()
+        .iter()
+        .filter(|s| s.kind == kind)
+        .map(|s| s.name)
+        .collect()
+}
+
+/// ε-samples of the smooth closed shapes.
+fn clean(cases: &mut Vec<Case>) -> Result<(), Box<dyn std::error::Error>> {
+    for name in names(ShapeKind::SmoothClosed) {
+        let shape = shapes::shape(name).expect("catalogue");
+        for (eps, seed) in [(0.2, 1), (0.35, 2), (0.5, 3)] {
+            let s = sample_curves(&shape, &CurveSampling::epsilon(eps).seed(seed))?;
+            push(cases, "clean", format!("{name}-e{eps}"), s);
+        }
+    }
+    Ok(())
+}
+
+/// The SVG drawings, parsed.
+fn svgs(dir: &Path) -> Vec<Shape> {
+    let Ok(listing) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut files: Vec<PathBuf> = listing
+        .filter_map(|e| Some(e.ok()?.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "svg"))
+        .collect();
+    files.sort();
+    files
+        .iter()
+        .filter_map(|f| {
+            let name = f.file_stem()?.to_str()?;
+            shape_from_svg(name, &std::fs::read_to_string(f).ok()?).ok()
+        })
+        .collect()
+}
+
+/// The drawings sampled clean.
+fn drawings(dir: &Path, cases: &mut Vec<Case>) -> Result<(), Box<dyn std::error::Error>> {
+    let shapes = svgs(dir);
+    if shapes.is_empty() {
+        println!("no drawings at {}: kind drawing skipped", dir.display());
+    }
+    for shape in shapes {
+        let sampling = if shape.is_smooth() {
+            CurveSampling::epsilon(0.33).seed(1)
+        } else {
+            CurveSampling::count(60 * shape.curves().len().max(8)).seed(1)
+        };
+        let s = sample_curves(&shape, &sampling)?;
+        push(cases, "drawing", format!("svg-{}", shape.name()), s);
+    }
+    Ok(())
+}
+
+/// `s` with isotropic Gaussian noise of `factor` times its median true edge length.
+fn with_noise(mut s: Sample, factor: f64, seed: u64) -> Sample {
+    let mut lengths: Vec<f64> = s
+        .truth
+        .edges
+        .iter()
+        .map(|&[a, b]| {
+            let (p, q) = (s.points[a], s.points[b]);
+            (p[0] - q[0]).hypot(p[1] - q[1])
+        })
+        .collect();
+    lengths.sort_by(f64::total_cmp);
+    let sigma = factor * lengths.get(lengths.len() / 2).copied().unwrap_or(0.0);
+    let mut rng = StdRng::seed_from_u64(seed);
+    for p in &mut s.points {
+        let (u, v): (f64, f64) = (rng.random::<f64>().max(1e-300), rng.random());
+        let r = sigma * (-2.0 * u.ln()).sqrt();
+        let a = std::f64::consts::TAU * v;
+        p[0] += r * a.cos();
+        p[1] += r * a.sin();
+    }
+    s
+}
+
+/// Noise sweeps: closed shapes and drawings, evenly sampled, noise 0.25–2× the spacing.
+fn noisy(dir: &Path, cases: &mut Vec<Case>) -> Result<(), Box<dyn std::error::Error>> {
+    let factors = [0.25, 0.5, 1.0, 2.0];
+    for (k, name) in ["circle", "ellipse", "blob", "rose", "square", "star"]
+        .into_iter()
+        .enumerate()
+    {
+        let shape = shapes::shape(name).expect("catalogue");
+        for (j, &f) in factors.iter().enumerate() {
+            let seed = (10 * k + j) as u64;
+            let s = sample_curves(&shape, &CurveSampling::count(300).seed(seed))?;
+            push(
+                cases,
+                "noise",
+                format!("{name}-n{f}"),
+                with_noise(s, f, seed),
             );
         }
     }
-    println!("\npooled over {} sets (shuffled inputs)", names.len());
-    println!("{:<10} {:>6} {:>6}", "method", "exact", "right");
-    for (method, exact, right) in pooled {
-        println!("{:<10} {:>6} {:>6}", method.name(), exact, right);
+    for (k, shape) in svgs(dir)
+        .into_iter()
+        .enumerate()
+        .filter(|(k, _)| k % 3 == 0)
+    {
+        let f = factors[k / 3 % factors.len()];
+        let s = sample_curves(
+            &shape,
+            &CurveSampling::count(150 * shape.curves().len().max(4)).seed(k as u64),
+        )?;
+        let name = format!("svg-{}-n{f}", shape.name());
+        push(cases, "noise", name, with_noise(s, f, k as u64));
     }
     Ok(())
+}
+
+/// A closed polyline through `corners`, `per_side` samples on each side (corners
+/// included).
+fn polygon_sample(corners: &[Point], per_side: &[usize]) -> Sample {
+    let mut points = Vec::new();
+    for (i, &a) in corners.iter().enumerate() {
+        let b = corners[(i + 1) % corners.len()];
+        let k = per_side[i % per_side.len()];
+        for j in 0..k {
+            let f = j as f64 / k as f64;
+            points.push([a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]);
+        }
+    }
+    let curves = vec![TrueCurve {
+        closed: true,
+        vertices: (0..points.len()).collect(),
+    }];
+    let truth = Truth::of_curves(points.len(), curves);
+    Sample { points, truth }
+}
+
+/// Sparse star-shaped polygons with sharp corners.
+fn corners(cases: &mut Vec<Case>) {
+    for seed in 0..12u64 {
+        let mut rng = StdRng::seed_from_u64(100 + seed);
+        let k = 5 + (seed as usize % 6);
+        let corners: Vec<Point> = (0..k)
+            .map(|i| {
+                let a = std::f64::consts::TAU * (i as f64 + 0.3 * rng.random::<f64>()) / k as f64;
+                let r = if i % 2 == 0 {
+                    1.0
+                } else {
+                    0.35 + 0.4 * rng.random::<f64>()
+                };
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let per_side = [2 + (seed as usize % 3), 3, 4];
+        let s = polygon_sample(&corners, &per_side);
+        push(cases, "corners", format!("polygon-{seed}"), s);
+    }
+}
+
+/// Pixel outlines of disks, some stretched along x.
+fn staircases(cases: &mut Vec<Case>) {
+    for (radius, stretch) in [
+        (5, 1.0),
+        (8, 1.0),
+        (12, 1.5),
+        (17, 1.0),
+        (23, 2.0),
+        (30, 1.0),
+    ] {
+        let mut s = staircase_disk(radius);
+        for p in &mut s.points {
+            p[0] *= stretch;
+        }
+        push(cases, "staircase", format!("disk-{radius}x{stretch}"), s);
+    }
+}
+
+/// Open curves, ε-sampled and sparse.
+fn open(cases: &mut Vec<Case>) -> Result<(), Box<dyn std::error::Error>> {
+    for name in names(ShapeKind::Open) {
+        let shape = shapes::shape(name).expect("catalogue");
+        for (eps, seed) in [(0.2, 1), (0.4, 2)] {
+            let s = sample_curves(&shape, &CurveSampling::epsilon(eps).seed(seed))?;
+            push(cases, "open", format!("{name}-e{eps}"), s);
+        }
+        let s = sample_curves(&shape, &CurveSampling::count(25).seed(3))?;
+        push(cases, "open", format!("{name}-n25"), s);
+    }
+    Ok(())
+}
+
+fn junctions(cases: &mut Vec<Case>) {
+    for (k, angle) in [45.0, 60.0, 75.0, 90.0, 105.0, 120.0, 135.0]
+        .into_iter()
+        .enumerate()
+    {
+        let s = t_junction(16 + 4 * k, angle, k as u64);
+        push(cases, "junction", format!("t-{angle}"), s);
+    }
+}
+
+/// Bands of points around catalogue curves, `width` across (in spacings along the curve).
+fn bands(cases: &mut Vec<Case>) {
+    for (k, (name, across)) in [
+        ("circle", 3.0),
+        ("ellipse", 4.0),
+        ("sine", 3.0),
+        ("blob", 5.0),
+        ("spiral", 3.0),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let shape = shapes::shape(name).expect("catalogue");
+        let curve = &shape.curves()[0];
+        let mut rng = StdRng::seed_from_u64(200 + k as u64);
+        let along = 150usize;
+        let spacing = curve.length() / along as f64;
+        let n = (along as f64 * across) as usize;
+        let mut placed: Vec<(f64, Point)> = (0..n)
+            .map(|_| {
+                let s = rng.random::<f64>() * curve.length();
+                let off = (rng.random::<f64>() - 0.5) * across * spacing;
+                let at = curve.at_length(s);
+                (
+                    s,
+                    [
+                        at.point[0] + off * at.normal[0],
+                        at.point[1] + off * at.normal[1],
+                    ],
+                )
+            })
+            .collect();
+        placed.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let points: Vec<Point> = placed.iter().map(|&(_, p)| p).collect();
+        let curves = vec![TrueCurve {
+            closed: curve.is_closed(),
+            vertices: (0..points.len()).collect(),
+        }];
+        let truth = Truth::of_curves(points.len(), curves);
+        push(
+            cases,
+            "band",
+            format!("band-{name}"),
+            Sample { points, truth },
+        );
+    }
 }
 
 /// A set's points (file order) and truth.
@@ -165,7 +505,8 @@ fn load(dir: &Path, name: &str) -> Result<(Vec<Point>, Truth), Box<dyn std::erro
     Ok((points.clone(), Truth::of_curves(points.len(), curves)))
 }
 
-/// The points in a random order, the truth renumbered to it, and the file index of each.
+/// The points in a random order, the truth renumbered to it, and the original index of
+/// each.
 fn shuffled(points: &[Point], truth: &Truth, seed: u64) -> (Vec<Point>, Truth, Vec<usize>) {
     let mut order: Vec<usize> = (0..points.len()).collect();
     order.shuffle(&mut StdRng::seed_from_u64(seed));

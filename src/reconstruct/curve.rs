@@ -4,7 +4,7 @@
 //! one, and the result says which ran and why ([`CurveResult::reason`]).
 
 use super::crust::{CrustError, CurveReconstruction, crust};
-use super::fit::{fit, noise_level};
+use super::fit::fit;
 use super::hnn_crust::hnn_crust;
 use super::nn_crust::nn_crust;
 use super::strokes::{StrokeOptions, strokes};
@@ -125,73 +125,134 @@ pub fn reconstruct(t: &Triangulation, method: Method) -> Result<CurveResult, Cru
     Ok(result)
 }
 
-/// Above this [`noise_level`] samples count as noisy.
-pub const NOISY: f64 = 0.3;
+/// Above this share of zigzag vertices along the strokes through them, samples count as
+/// noisy (see [`auto`]).
+pub const NOISY: f64 = 0.2;
 
 /// Fitting needs at least this many nearest-neighbour spacings across the bounding box's
 /// diagonal; sparser samples are joined as they are.
 pub const DENSE: f64 = 50.0;
 
-/// The automatic choice: [`strokes`] unless the samples are noisy, dense enough to fit,
-/// and strokes through them come out broken (a branch vertex, more than one open end per
-/// 25 samples, or more than [`SHARP`] of the samples turning sharper than 90°); then
-/// [`fit`].
+/// A reconstruction through noisy samples is broken when it has more than one
+/// [`defects`] per this many samples.
+pub const BROKEN: usize = 25;
+
+/// The automatic choice.
+///
+/// 1. The clean candidates, [`crust`] and [`strokes`], are both run, and the one with
+///    fewer [`defects`] (open ends, unconnected samples, branch vertices at half weight)
+///    is kept; on a tie, the crust (exact on clean ε-samples within its bound, and
+///    beyond it in practice). Strokes win where the crust breaks a curve: sharp corners,
+///    pixel staircases, sparse polygons, T-junctions.
+/// 2. When the samples are noisy (more than [`NOISY`] of the vertices of the strokes
+///    through them zigzag: turn against both their neighbours), dense enough to fit
+///    ([`DENSE`]) and the kept candidate is broken (more than one defect per [`BROKEN`]
+///    samples), [`fit`] runs instead.
 fn auto(t: &Triangulation) -> Result<CurveResult, CrustError> {
-    let noise = noise_level(t);
     let density = density(t);
+    let crusted = crust(t)?;
     let joined = strokes(t, &StrokeOptions::default());
-    let open = joined.curves.curves.iter().filter(|c| !c.closed).count();
-    let branches = joined.curves.branch_vertices.len();
-    let sharp = sharp_turns(t, &joined);
-    let broken = branches > 0
-        || 2 * open * 25 > t.vertex_count()
-        || sharp as f64 > SHARP * t.vertex_count() as f64;
+    let (crust_defects, stroke_defects) = (defects(t, &crusted), defects(t, &joined));
+    let noise = zigzag(t, &joined);
+    let (best, method, defects) = if stroke_defects < crust_defects {
+        (joined, Method::Strokes, stroke_defects)
+    } else {
+        (crusted, Method::Crust, crust_defects)
+    };
+    let broken = defects * BROKEN > 2 * t.vertex_count();
     let signals = format!(
-        "noise level {noise:.2} (noisy above {NOISY}), {density:.0} spacings across (fit \
-         needs {DENSE}); strokes: {open} open curves, {branches} branch vertices, {sharp} \
-         turns sharper than 90°"
+        "zigzag {noise:.2} (noisy above {NOISY}), {density:.0} spacings across (fit \
+         needs {DENSE}); defects (open ends + unconnected + branch vertices / 2): crust \
+         {}, strokes {}",
+        crust_defects as f64 / 2.0,
+        stroke_defects as f64 / 2.0,
     );
     if noise > NOISY && density >= DENSE && broken {
         let mut r = fitted(t)?;
-        r.reason = format!("{signals}: noisy, fitted");
+        r.reason = format!("{signals}: noisy and broken, fitted");
         Ok(r)
     } else {
         Ok(CurveResult {
-            reconstruction: joined,
-            method: Method::Strokes.name(),
-            reason: format!("{signals}: joined as sampled"),
+            reconstruction: best,
+            method: method.name(),
+            reason: format!("{signals}: fewest defects, joined as sampled"),
             ..CurveResult::default()
         })
     }
 }
 
-/// Strokes through noisy samples zigzag: more than this fraction of the samples turning
-/// sharper than a right angle says noise.
-pub const SHARP: f64 = 0.1;
+/// Twice the defects of `r` as a curve reconstruction of the samples of `t`: each open
+/// end and each sample on no edge counts 2, each branch vertex 1 (a T-junction joins one
+/// end into the middle of a stroke: a junction is better than the end it removes, worse
+/// than a closed curve), and each [`bridge`] 5 (worse than the two ends it hides).
+fn defects(t: &Triangulation, r: &CurveReconstruction) -> usize {
+    let mut around: Vec<Vec<VertexId>> = vec![Vec::new(); t.points().len()];
+    for &[a, b] in &r.edges {
+        around[a.index()].push(b);
+        around[b.index()].push(a);
+    }
+    let ends_and_alone = (0..around.len())
+        .filter(|&i| t.is_vertex(i) && around[i].len() < 2)
+        .count();
+    let bridges = r.edges.iter().filter(|e| bridge(t, &around, **e)).count();
+    2 * ends_and_alone + r.curves.branch_vertices.len() + 5 * bridges
+}
 
-/// The curve vertices of `r` where the curve turns sharper than 90° (the angle between
-/// its two edges is acute, decided exactly).
-fn sharp_turns(t: &Triangulation, r: &CurveReconstruction) -> usize {
-    use crate::geometry::{Angle, angle};
-    let mut count = 0;
+/// Whether the edge `ab` is a bridge: more than [`StrokeOptions::gap`] (the default)
+/// times as long as every other edge at `a` and at `b`, with at least one other edge at
+/// each. Such an edge joins two stroke ends across a gap (the closing edge the crust can
+/// add to an open arc), not neighbours along a curve.
+fn bridge(t: &Triangulation, around: &[Vec<VertexId>], [a, b]: [VertexId; 2]) -> bool {
+    let gap2 = StrokeOptions::default().gap.powi(2);
+    let squared = |p: VertexId, q: VertexId| {
+        let (x, y) = (t.point(p), t.point(q));
+        (x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2)
+    };
+    let long = squared(a, b);
+    [(a, b), (b, a)].iter().all(|&(p, q)| {
+        let mut others = around[p.index()].iter().filter(|&&o| o != q).peekable();
+        others.peek().is_some() && others.all(|&o| long > gap2 * squared(p, o))
+    })
+}
+
+/// The share of the interior vertices of the curves of `r` where the curve zigzags: it
+/// turns one way there and the other way at both its neighbours along the curve (turns
+/// decided by the exact [`orientation`](crate::geometry::orientation); straight runs
+/// turn neither way). Near 0 on clean samples of smooth curves and polygons, whatever
+/// their density (a clean curve changes its turning only at inflections); a third or more
+/// where the noise across the curve exceeds its curvature over a sample spacing, and on
+/// pixel staircases.
+fn zigzag(t: &Triangulation, r: &CurveReconstruction) -> f64 {
+    use crate::geometry::{Orientation, orientation};
+    let (mut inner, mut zigzags) = (0usize, 0usize);
     for c in &r.curves.curves {
         let k = c.vertices.len();
         if k < 3 {
             continue;
         }
-        let inner = if c.closed { 0..k } else { 1..k - 1 };
-        for i in inner {
-            let (a, b, d) = (
-                c.vertices[(i + k - 1) % k],
-                c.vertices[i],
-                c.vertices[(i + 1) % k],
-            );
-            if angle(t.point(a), t.point(b), t.point(d)) == Angle::Acute {
-                count += 1;
+        let at = |j: usize| t.point(c.vertices[j % k]);
+        let turns: Vec<i8> = (0..k)
+            .map(|i| match orientation(at(i + k - 1), at(i), at(i + 1)) {
+                Orientation::CounterClockwise => 1,
+                Orientation::Clockwise => -1,
+                Orientation::Collinear => 0,
+            })
+            .collect();
+        let range = if c.closed { 0..k } else { 1..k - 1 };
+        for i in range {
+            inner += 1;
+            let (before, after) = (turns[(i + k - 1) % k], turns[(i + 1) % k]);
+            let near_end = !c.closed && (i == 1 || i == k - 2);
+            if !near_end && turns[i] != 0 && before == -turns[i] && after == -turns[i] {
+                zigzags += 1;
             }
         }
     }
-    count
+    if inner == 0 {
+        0.0
+    } else {
+        zigzags as f64 / inner as f64
+    }
 }
 
 /// The bounding box diagonal over the median nearest-neighbour distance.

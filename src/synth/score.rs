@@ -39,9 +39,11 @@ impl CurveScore {
     }
 
     /// Whether every true curve came out as one simple curve, in order (see
-    /// [`right_curves`](CurveScore::right_curves)).
+    /// [`right_curves`](CurveScore::right_curves)), or the reconstruction is exact (curves
+    /// that meet at a T-junction are split there into more chains than true curves, yet
+    /// their exact recovery has the right topology).
     pub fn topology_right(&self) -> bool {
-        self.right_curves == self.true_curves
+        self.right_curves == self.true_curves || self.is_exact()
     }
 }
 
