@@ -13,8 +13,10 @@
 //! - `clean`: ε-samples (ε 0.2–0.5) of the smooth closed catalogue shapes.
 //! - `drawing`: the SVG drawings of `DIR/sampling2d`, sampled clean (ε 0.33 where smooth,
 //!   evenly otherwise): open strokes, closed outlines, curves that touch.
-//! - `noise`: even samples of closed shapes and drawings with Gaussian noise of 0.25–2×
-//!   the sample spacing.
+//! - `noise`: even samples of closed shapes and drawings with Gaussian noise across the
+//!   curve of 0.25–2× the sample spacing.
+//! - `jitter`: the same with noise in every direction (it moves samples along the curve
+//!   too, so their true order is partly lost).
 //! - `corners`: sparse polygons with sharp corners (2–4 samples per side, corners sampled).
 //! - `staircase`: pixel outlines of disks, stretched.
 //! - `open`: open catalogue curves, ε-sampled and sparse.
@@ -75,8 +77,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     open(&mut cases)?;
     junctions(&mut cases);
     bands(&mut cases);
-    let mut kinds: Vec<&str> = cases.iter().map(|c| c.kind).collect();
-    kinds.dedup();
+    let mut kinds: Vec<&str> = Vec::new();
+    for case in &cases {
+        if !kinds.contains(&case.kind) {
+            kinds.push(case.kind);
+        }
+    }
     // (kind, method) -> (sets, exact, right, unstable)
     let mut table: BTreeMap<(&str, &str), [usize; 4]> = BTreeMap::new();
     if per_set {
@@ -302,7 +308,45 @@ fn with_noise(mut s: Sample, factor: f64, seed: u64) -> Sample {
     s
 }
 
-/// Noise sweeps: closed shapes and drawings, evenly sampled, noise 0.25–2× the spacing.
+/// `n` samples of `shape` spread over its curves by length, evenly by arc length on each,
+/// pushed along the normal by Gaussian noise of `factor` times the spacing (as a scanner or
+/// a digitizing hand errs across a curve, not along it).
+fn across(shape: &Shape, n: usize, factor: f64, seed: u64) -> Sample {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let total: f64 = shape.curves().iter().map(|c| c.length()).sum();
+    let spacing = total / n as f64;
+    let mut points = Vec::new();
+    let mut curves = Vec::new();
+    for curve in shape.curves() {
+        let count = ((curve.length() / spacing).round() as usize).max(3);
+        let step = curve.length() / (count - usize::from(!curve.is_closed())) as f64;
+        let phase = if curve.is_closed() {
+            rng.random::<f64>()
+        } else {
+            0.0
+        };
+        let first = points.len();
+        for i in 0..count {
+            let at = curve.at_length((i as f64 + phase) * step);
+            let (u, v): (f64, f64) = (rng.random::<f64>().max(1e-300), rng.random());
+            let shift =
+                factor * spacing * (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos();
+            points.push([
+                at.point[0] + shift * at.normal[0],
+                at.point[1] + shift * at.normal[1],
+            ]);
+        }
+        curves.push(TrueCurve {
+            closed: curve.is_closed(),
+            vertices: (first..points.len()).collect(),
+        });
+    }
+    let truth = Truth::of_curves(points.len(), curves);
+    Sample { points, truth }
+}
+
+/// Noise sweeps: closed shapes and drawings, evenly sampled, noise across the curve of
+/// 0.25–2× the spacing; and a few with noise in every direction (`jitter`).
 fn noisy(dir: &Path, cases: &mut Vec<Case>) -> Result<(), Box<dyn std::error::Error>> {
     let factors = [0.25, 0.5, 1.0, 2.0];
     for (k, name) in ["circle", "ellipse", "blob", "rose", "square", "star"]
@@ -312,14 +356,21 @@ fn noisy(dir: &Path, cases: &mut Vec<Case>) -> Result<(), Box<dyn std::error::Er
         let shape = shapes::shape(name).expect("catalogue");
         for (j, &f) in factors.iter().enumerate() {
             let seed = (10 * k + j) as u64;
-            let s = sample_curves(&shape, &CurveSampling::count(300).seed(seed))?;
             push(
                 cases,
                 "noise",
                 format!("{name}-n{f}"),
-                with_noise(s, f, seed),
+                across(&shape, 300, f, seed),
             );
         }
+        let s = sample_curves(&shape, &CurveSampling::count(300).seed(k as u64))?;
+        let f = factors[k % 2];
+        push(
+            cases,
+            "jitter",
+            format!("{name}-j{f}"),
+            with_noise(s, f, k as u64),
+        );
     }
     for (k, shape) in svgs(dir)
         .into_iter()
@@ -327,12 +378,9 @@ fn noisy(dir: &Path, cases: &mut Vec<Case>) -> Result<(), Box<dyn std::error::Er
         .filter(|(k, _)| k % 3 == 0)
     {
         let f = factors[k / 3 % factors.len()];
-        let s = sample_curves(
-            &shape,
-            &CurveSampling::count(150 * shape.curves().len().max(4)).seed(k as u64),
-        )?;
+        let n = 150 * shape.curves().len().max(4);
         let name = format!("svg-{}-n{f}", shape.name());
-        push(cases, "noise", name, with_noise(s, f, k as u64));
+        push(cases, "noise", name, across(&shape, n, f, k as u64));
     }
     Ok(())
 }

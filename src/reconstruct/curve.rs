@@ -133,10 +133,6 @@ pub const NOISY: f64 = 0.2;
 /// diagonal; sparser samples are joined as they are.
 pub const DENSE: f64 = 50.0;
 
-/// A reconstruction through noisy samples is broken when it has more than one
-/// [`defects`] per this many samples.
-pub const BROKEN: usize = 25;
-
 /// The automatic choice.
 ///
 /// 1. The clean candidates, [`crust`] and [`strokes`], are both run, and the one with
@@ -146,8 +142,8 @@ pub const BROKEN: usize = 25;
 ///    pixel staircases, sparse polygons, T-junctions.
 /// 2. When the samples are noisy (more than [`NOISY`] of the vertices of the strokes
 ///    through them zigzag: turn against both their neighbours), dense enough to fit
-///    ([`DENSE`]) and the kept candidate is broken (more than one defect per [`BROKEN`]
-///    samples), [`fit`] runs instead.
+///    ([`DENSE`]) and the kept candidate has a defect, [`fit`] runs instead (a clean
+///    candidate is kept: a pixel staircase zigzags, yet strokes recover it exactly).
 fn auto(t: &Triangulation) -> Result<CurveResult, CrustError> {
     let density = density(t);
     let crusted = crust(t)?;
@@ -159,7 +155,7 @@ fn auto(t: &Triangulation) -> Result<CurveResult, CrustError> {
     } else {
         (crusted, Method::Crust, crust_defects)
     };
-    let broken = defects * BROKEN > 2 * t.vertex_count();
+    let broken = defects > 0;
     let signals = format!(
         "zigzag {noise:.2} (noisy above {NOISY}), {density:.0} spacings across (fit \
          needs {DENSE}); defects (open ends + unconnected + branch vertices / 2): crust \

@@ -1,6 +1,7 @@
 //! Curves through noisy samples: fit each sample's neighbourhood with a line at the
-//! smallest scale where it looks like a curve, project the sample onto it, keep a thinned
-//! subset of the projections and join those with [`strokes`](super::strokes).
+//! smallest scale where it looks like a curve, project the sample onto it, join a thinned
+//! subset of the projections with [`strokes`](super::strokes), then place every sample on
+//! those fitted curves and join them in their order along it.
 //!
 //! This takes from FitConnect (Ohrhallinger & Wimmer, CGF 2018) the idea that a noisy
 //! sample's neighbourhood has to grow until a fit explains it, and from moving least
@@ -10,6 +11,7 @@
 //! outliers; samples whose projection lands next to a kept one are noise (represented by
 //! it). Written from the papers' descriptions, not from their code.
 
+use super::boundary::Curve;
 use super::crust::CurveReconstruction;
 use super::strokes::{MIN_LOOP, StrokeOptions, strokes};
 use crate::delaunay::{Triangulation, TriangulationError, VertexId};
@@ -26,6 +28,11 @@ pub const FLATNESS: f64 = 0.25;
 
 /// Kept samples are at least their neighbourhood radius over this apart.
 pub const THINNING: f64 = 3.0;
+
+/// A sample is placed on the fitted curve only when its distance along the curve from
+/// the last sample placed is at least this many times the sum of their distances across
+/// it (the fitted curve's offsets); nearer ones could lie either side, so they are noise.
+pub const ORDER_MARGIN: f64 = 1.0;
 
 /// A sample whose flattest neighbourhood is still rounder than this is an outlier.
 pub const OUTLIER_FLATNESS: f64 = 0.6;
@@ -107,7 +114,13 @@ struct Local {
 /// 2. Samples sorted by how far they moved (least first, ties by coordinates) are kept
 ///    when no kept projection lies within their neighbourhood radius over [`THINNING`].
 /// 3. The kept projections are triangulated and joined by [`strokes`]; pieces of fewer
-///    than [`MIN_LOOP`] samples are dropped as outliers.
+///    than [`MIN_LOOP`] samples are dropped. The chains of that skeleton are the fitted
+///    curves.
+/// 4. Every other sample is placed on the nearest fitted curve (within its neighbourhood
+///    radius; farther ones are outliers) at the foot of its projection, and each curve's
+///    samples are joined in their order along it, except that a sample nearer along the
+///    curve to the last one joined than [`ORDER_MARGIN`] times their two distances across
+///    it is left out as noise (its order is not known).
 ///
 /// The curves name input indices; [`Fit::positions`] holds the denoised coordinates.
 /// Every choice depends on the coordinates alone, not on the input order.
@@ -189,26 +202,88 @@ pub fn fit(t: &Triangulation) -> Result<Fit, TriangulationError> {
         noise.push(kept[merged]);
     }
     let sizes = piece_sizes(positions.len(), &joined.edges);
-    let mut edges = Vec::new();
-    let mut on_curve = vec![false; positions.len()];
-    for &[a, b] in &joined.edges {
-        if sizes[a.index()] >= MIN_LOOP as usize {
-            edges.push([kept[a.index()], kept[b.index()]]);
-            on_curve[a.index()] = true;
-            on_curve[b.index()] = true;
+    let chains: Vec<Curve> = joined
+        .curves
+        .curves
+        .iter()
+        .filter(|c| sizes[c.vertices[0].index()] >= MIN_LOOP as usize)
+        .map(|c| canonical(c, &positions))
+        .collect();
+    let mut on_skeleton = vec![false; positions.len()];
+    for c in &chains {
+        for &k in &c.vertices {
+            on_skeleton[k.index()] = true;
         }
     }
-    let mut kept_positions = Vec::new();
+    let mut kept_slot = vec![None; n];
     for (k, &v) in kept.iter().enumerate() {
-        if on_curve[k] {
-            kept_positions.push((v, positions[k]));
-        } else if sub.is_vertex(k) {
-            outliers.push(v);
+        kept_slot[v.index()] = Some(k);
+    }
+    let along = Skeleton::new(&chains, &positions);
+    // Every other sample near the skeleton joins the chain it lies along, at its place.
+    let mut members: Vec<Vec<(f64, Point, VertexId)>> = chains
+        .iter()
+        .map(|c| {
+            c.vertices
+                .iter()
+                .enumerate()
+                .map(|(i, &k)| (i as f64, positions[k.index()], kept[k.index()]))
+                .collect()
+        })
+        .collect();
+    for &v in &candidates {
+        if kept_slot[v.index()].is_some_and(|k| on_skeleton[k]) {
+            continue;
+        }
+        match along.place(local(v).projection, local(v).radius) {
+            Some((chain, at, position)) => members[chain].push((at, position, v)),
+            None => outliers.push(v),
+        }
+    }
+    noise.clear();
+    let mut edges = Vec::new();
+    let mut kept_positions = Vec::new();
+    for (chain, (c, mut on)) in chains.iter().zip(members).enumerate() {
+        on.sort_by(|a, b| a.0.total_cmp(&b.0).then_with(|| lexicographic(a.1, b.1)));
+        // A sample whose distance along the curve from the last one kept is less than
+        // their two distances across it could have been either side of it: the order
+        // there is noise, so it is left out (as noise).
+        let across = |v: VertexId, foot: Point| {
+            let x = t.point(v);
+            (x[0] - foot[0]).hypot(x[1] - foot[1])
+        };
+        let mut chosen: Vec<(f64, f64, Point, VertexId)> = Vec::with_capacity(on.len());
+        for &(at, foot, v) in &on {
+            let (arc, d) = (along.arc(chain, at), across(v, foot));
+            if chosen
+                .last()
+                .is_none_or(|l| arc - l.0 >= ORDER_MARGIN * (l.1 + d))
+            {
+                chosen.push((arc, d, foot, v));
+            } else {
+                noise.push(v);
+            }
+        }
+        if c.closed && chosen.len() > 2 {
+            let (first, last) = (chosen[0], chosen[chosen.len() - 1]);
+            if along.length(chain) - last.0 + first.0 < ORDER_MARGIN * (first.1 + last.1) {
+                noise.push(last.3);
+                chosen.pop();
+            }
+        }
+        let on: Vec<(f64, Point, VertexId)> =
+            chosen.into_iter().map(|(a, _, p, v)| (a, p, v)).collect();
+        kept_positions.extend(on.iter().map(|&(_, p, v)| (v, p)));
+        edges.extend(on.windows(2).map(|w| [w[0].2, w[1].2]));
+        if c.closed && on.len() > 2 {
+            edges.push([on[on.len() - 1].2, on[0].2]);
         }
     }
     outliers.sort_unstable();
+    outliers.dedup();
     noise.sort_unstable();
     kept_positions.sort_unstable_by_key(|&(v, _)| v);
+    kept_positions.dedup_by_key(|&mut (v, _)| v);
     Ok(Fit {
         reconstruction: CurveReconstruction::from_edges(edges),
         positions: kept_positions,
@@ -422,4 +497,136 @@ fn piece_sizes(n: usize, edges: &[[VertexId; 2]]) -> Vec<usize> {
         count[r] += 1;
     }
     (0..n).map(|i| count[root(&mut parent, i)]).collect()
+}
+
+/// `c` started and directed by its points, not their indices: a closed chain from its
+/// lexicographically smallest point towards the smaller of that point's two neighbours, an
+/// open one from its smaller end. So the places of samples along it, and their order,
+/// are computed the same way whatever the order of the input.
+fn canonical(c: &Curve, positions: &[Point]) -> Curve {
+    let at = |v: VertexId| positions[v.index()];
+    let mut vertices = c.vertices.clone();
+    let k = vertices.len();
+    if c.closed && k > 2 {
+        let start = (0..k)
+            .min_by(|&a, &b| lexicographic(at(vertices[a]), at(vertices[b])))
+            .expect("a chain has vertices");
+        vertices.rotate_left(start);
+        if lexicographic(at(vertices[k - 1]), at(vertices[1])).is_lt() {
+            vertices[1..].reverse();
+        }
+    } else if k > 1 && lexicographic(at(vertices[k - 1]), at(vertices[0])).is_lt() {
+        vertices.reverse();
+    }
+    Curve {
+        closed: c.closed,
+        vertices,
+    }
+}
+
+/// The chains of a fitted skeleton as segments in a grid, to place samples along them.
+struct Skeleton {
+    /// `(chain, index of the segment's first vertex, start, end)`.
+    segments: Vec<(usize, usize, Point, Point)>,
+    /// Per chain, the arc length at each of its vertices and then its whole length.
+    arcs: Vec<Vec<f64>>,
+    cell: f64,
+    grid: HashMap<(i64, i64), Vec<u32>>,
+}
+
+impl Skeleton {
+    fn new(chains: &[Curve], positions: &[Point]) -> Skeleton {
+        let mut segments = Vec::new();
+        let mut arcs = Vec::new();
+        for (c, chain) in chains.iter().enumerate() {
+            let k = chain.vertices.len();
+            let count = if chain.closed { k } else { k - 1 };
+            let mut arc = vec![0.0];
+            for i in 0..count {
+                let (a, b) = (chain.vertices[i], chain.vertices[(i + 1) % k]);
+                let (a, b) = (positions[a.index()], positions[b.index()]);
+                segments.push((c, i, a, b));
+                arc.push(arc[i] + (a[0] - b[0]).hypot(a[1] - b[1]));
+            }
+            arcs.push(arc);
+        }
+        let mut lengths: Vec<f64> = segments
+            .iter()
+            .map(|&(_, _, a, b)| (a[0] - b[0]).hypot(a[1] - b[1]))
+            .collect();
+        let cell = median(&mut lengths).max(f64::MIN_POSITIVE);
+        let mut grid: HashMap<(i64, i64), Vec<u32>> = HashMap::new();
+        for (s, &(_, _, a, b)) in segments.iter().enumerate() {
+            let (x0, x1) = (a[0].min(b[0]), a[0].max(b[0]));
+            let (y0, y1) = (a[1].min(b[1]), a[1].max(b[1]));
+            let (i0, i1) = ((x0 / cell).floor() as i64, (x1 / cell).floor() as i64);
+            let (j0, j1) = ((y0 / cell).floor() as i64, (y1 / cell).floor() as i64);
+            if (i1 - i0 + 1) * (j1 - j0 + 1) > 4096 {
+                continue; // a segment far longer than the rest: no sample is placed on it
+            }
+            for i in i0..=i1 {
+                for j in j0..=j1 {
+                    grid.entry((i, j)).or_default().push(s as u32);
+                }
+            }
+        }
+        Skeleton {
+            segments,
+            arcs,
+            cell,
+            grid,
+        }
+    }
+
+    /// The arc length along `chain` at place `at` (segment index plus fraction).
+    fn arc(&self, chain: usize, at: f64) -> f64 {
+        let arcs = &self.arcs[chain];
+        let i = (at.floor() as usize).min(arcs.len() - 1);
+        let next = arcs.get(i + 1).copied().unwrap_or(arcs[i]);
+        arcs[i] + (at - i as f64) * (next - arcs[i])
+    }
+
+    /// The whole length of `chain`.
+    fn length(&self, chain: usize) -> f64 {
+        self.arcs[chain].last().copied().unwrap_or(0.0)
+    }
+
+    /// The nearest segment to `p` within `reach`: its chain, the place along the chain
+    /// (segment index plus the fraction along it) and the foot of the perpendicular.
+    fn place(&self, p: Point, reach: f64) -> Option<(usize, f64, Point)> {
+        let rings = (reach / self.cell).ceil().clamp(1.0, 64.0) as i64;
+        let (ci, cj) = (
+            (p[0] / self.cell).floor() as i64,
+            (p[1] / self.cell).floor() as i64,
+        );
+        let mut best: Option<(f64, usize, f64, Point)> = None;
+        for i in ci - rings..=ci + rings {
+            for j in cj - rings..=cj + rings {
+                for &s in self.grid.get(&(i, j)).into_iter().flatten() {
+                    let (chain, index, a, b) = self.segments[s as usize];
+                    let d = [b[0] - a[0], b[1] - a[1]];
+                    let length2 = d[0] * d[0] + d[1] * d[1];
+                    let f = if length2 > 0.0 {
+                        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / length2).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    let foot = [a[0] + f * d[0], a[1] + f * d[1]];
+                    let distance = (p[0] - foot[0]).hypot(p[1] - foot[1]);
+                    let better = best.is_none_or(|(bd, bc, bi, bf)| {
+                        distance
+                            .total_cmp(&bd)
+                            .then(chain.cmp(&bc))
+                            .then((index as f64 + f).total_cmp(&bi))
+                            .then_with(|| lexicographic(foot, bf))
+                            .is_lt()
+                    });
+                    if distance <= reach && better {
+                        best = Some((distance, chain, index as f64 + f, foot));
+                    }
+                }
+            }
+        }
+        best.map(|(_, chain, at, foot)| (chain, at, foot))
+    }
 }
