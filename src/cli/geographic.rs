@@ -99,13 +99,17 @@ impl Projected {
         geometry
     }
 
-    /// The JSON result with its Voronoi vertices back in longitude/latitude and the
+    /// The JSON result with its Voronoi vertices and denoised points back in
+    /// longitude/latitude and the
     /// projection it was made in.
     pub fn output_back(&self, mut out: Output) -> Output {
         if let Some(vertices) = &mut out.vertices {
             for v in vertices.iter_mut() {
                 *v = self.projection.inverse(*v);
             }
+        }
+        for d in out.denoised.iter_mut().flatten() {
+            d.point = self.projection.inverse(d.point);
         }
         let [lon0, lat0] = self.projection.centre();
         out.projection = Some(Projection {

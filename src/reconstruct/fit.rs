@@ -561,7 +561,8 @@ impl Skeleton {
             let (y0, y1) = (a[1].min(b[1]), a[1].max(b[1]));
             let (i0, i1) = ((x0 / cell).floor() as i64, (x1 / cell).floor() as i64);
             let (j0, j1) = ((y0 / cell).floor() as i64, (y1 / cell).floor() as i64);
-            if (i1 - i0 + 1) * (j1 - j0 + 1) > 4096 {
+            let span = |lo: i64, hi: i64| hi.saturating_sub(lo).saturating_add(1);
+            if span(i0, i1).saturating_mul(span(j0, j1)) > 4096 {
                 continue; // a segment far longer than the rest: no sample is placed on it
             }
             for i in i0..=i1 {
@@ -594,14 +595,17 @@ impl Skeleton {
     /// The nearest segment to `p` within `reach`: its chain, the place along the chain
     /// (segment index plus the fraction along it) and the foot of the perpendicular.
     fn place(&self, p: Point, reach: f64) -> Option<(usize, f64, Point)> {
+        if self.segments.is_empty() {
+            return None;
+        }
         let rings = (reach / self.cell).ceil().clamp(1.0, 64.0) as i64;
         let (ci, cj) = (
             (p[0] / self.cell).floor() as i64,
             (p[1] / self.cell).floor() as i64,
         );
         let mut best: Option<(f64, usize, f64, Point)> = None;
-        for i in ci - rings..=ci + rings {
-            for j in cj - rings..=cj + rings {
+        for i in ci.saturating_sub(rings)..=ci.saturating_add(rings) {
+            for j in cj.saturating_sub(rings)..=cj.saturating_add(rings) {
                 for &s in self.grid.get(&(i, j)).into_iter().flatten() {
                     let (chain, index, a, b) = self.segments[s as usize];
                     let d = [b[0] - a[0], b[1] - a[1]];
