@@ -73,6 +73,7 @@ pub fn parse(text: &str) -> Result<WktPoints, WktError> {
         text,
         at: 0,
         read: WktPoints::default(),
+        counted: (0, 0),
     };
     parser.skip_separators();
     if parser.at == text.len() {
@@ -149,11 +150,28 @@ struct Parser<'a> {
     text: &'a str,
     at: usize,
     read: WktPoints,
+    /// A byte offset and the new lines before it: where the line count last stopped, so
+    /// that each point's line costs the text since the previous point, not all of it.
+    counted: (usize, usize),
 }
 
 impl Parser<'_> {
     fn rest(&self) -> &str {
         &self.text[self.at..]
+    }
+
+    /// The 1-based line at the cursor.
+    fn line(&mut self) -> usize {
+        let (from, mut lines) = self.counted;
+        let from = if self.at < from {
+            lines = 0;
+            0
+        } else {
+            from
+        };
+        lines += self.text[from..self.at].matches('\n').count();
+        self.counted = (self.at, lines);
+        lines + 1
     }
 
     fn error(&self, message: String) -> WktError {
@@ -360,7 +378,7 @@ impl Parser<'_> {
 
     /// `x y …` (two to four numbers).
     fn position_only(&mut self) -> Result<(), WktError> {
-        let line = self.error(String::new()).line;
+        let line = self.line();
         let x = self.number()?;
         let y = self.number()?;
         for _ in 0..2 {
@@ -462,6 +480,10 @@ mod tests {
             err("\n\nPOLYGON ((0 0, 1 0 0 1 0, 0 0))"),
             "line 3, column 24: expected `,` or `)`, found `0`"
         );
+        // Each point's line is counted from the previous one: ten thousand lines of points
+        // are read in linear time (found by fuzzing as quadratic).
+        let many = "POINT (0 1)\n".repeat(10_000);
+        assert_eq!(parse(&many).unwrap().lines[9_999], 10_000);
         assert!(err("CIRCLE (0 0)").starts_with("line 1, column 1: expected a geometry"));
         assert_eq!(
             err("POINT (1e999 2)"),

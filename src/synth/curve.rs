@@ -287,6 +287,39 @@ impl Curve {
         points
     }
 
+    /// The curve as a polyline for regions and bounds: a straight piece by its start alone
+    /// (the dense table's points along it add nothing but edges), every other piece by its
+    /// dense table's points. The same outline as [`dense`](Self::dense), with fewer vertices.
+    ///
+    /// ```
+    /// use outliner::synth::curve::{Curve, Piece};
+    /// let square = Curve::new(
+    ///     vec![
+    ///         Piece::Line([[0.0, 0.0], [1.0, 0.0]]),
+    ///         Piece::Line([[1.0, 0.0], [1.0, 1.0]]),
+    ///         Piece::Line([[1.0, 1.0], [0.0, 0.0]]),
+    ///     ],
+    ///     true,
+    ///     false,
+    /// );
+    /// assert_eq!(square.outline(), [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]);
+    /// assert_eq!(square.dense().len(), 3 * 64);
+    /// ```
+    pub fn outline(&self) -> Vec<Point> {
+        let mut points: Vec<Point> = self
+            .table
+            .iter()
+            .filter_map(|span| match &self.pieces[span.piece as usize] {
+                Piece::Line([a, _]) => (span.t0 == 0.0).then_some(*a),
+                piece => Some(piece.at(span.t0)),
+            })
+            .collect();
+        if let (false, Some(last)) = (self.closed, self.pieces.last()) {
+            points.push(last.at(1.0));
+        }
+        points
+    }
+
     /// The arc length at each point of [`dense`](Self::dense).
     pub fn dense_lengths(&self) -> Vec<f64> {
         let mut lengths: Vec<f64> = self.table.iter().map(|span| span.s0).collect();

@@ -290,6 +290,14 @@ pub fn sample_curves(shape: &Shape, sampling: &CurveSampling) -> Result<Sample, 
     let frame = shape.bbox();
     let margin = 0.1 * frame.size()[0].max(frame.size()[1]);
     let frame = frame.expanded(margin);
+    let finite = frame.min.iter().chain(&frame.max).all(|c| c.is_finite());
+    if outliers > 0 && !finite {
+        // Found by fuzzing: a shape near the largest doubles has no finite frame to draw
+        // outliers from.
+        return Err(SampleError::Parameter(
+            "outliers around a shape this large would lie beyond the range of a double".into(),
+        ));
+    }
     for _ in 0..outliers {
         points.push([
             rng.random_range(frame.min[0]..=frame.max[0]),
@@ -428,7 +436,8 @@ fn shares(n: usize, curves: &[Curve]) -> Vec<usize> {
     let mut counts: Vec<usize> = curves
         .iter()
         .zip(&exact)
-        .map(|(c, &e)| (e.floor() as usize).max(least(c)))
+        // A length beyond the range of a double makes a share NaN or infinite: at most n.
+        .map(|(c, &e)| (e.clamp(0.0, n as f64).floor() as usize).max(least(c)))
         .collect();
     let mut total: usize = counts.iter().sum();
     while total < n {

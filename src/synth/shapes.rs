@@ -74,13 +74,15 @@ impl Shape {
         if self.curves.is_empty() || !self.curves.iter().all(Curve::is_closed) {
             return None;
         }
-        Some(EvenOdd::new(self.curves.iter().map(Curve::dense).collect()))
+        Some(EvenOdd::new(
+            self.curves.iter().map(Curve::outline).collect(),
+        ))
     }
 
     /// The bounding box of the curves.
     pub fn bbox(&self) -> BoundingBox {
-        let dense: Vec<Point> = self.curves.iter().flat_map(Curve::dense).collect();
-        BoundingBox::of(&dense).unwrap_or(BoundingBox {
+        let outline: Vec<Point> = self.curves.iter().flat_map(Curve::outline).collect();
+        BoundingBox::of(&outline).unwrap_or(BoundingBox {
             min: [0.0, 0.0],
             max: [0.0, 0.0],
         })
