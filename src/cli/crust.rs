@@ -7,6 +7,7 @@ use super::pipeline::{Job, Method, Solution, ms};
 use super::report::plural;
 use clap::Args;
 use outliner::delaunay::{Triangulation, VertexId};
+use outliner::geometry::nesting::nest;
 use outliner::io::geojson::CoordinateCurve;
 use outliner::io::json::Output;
 use outliner::io::raster::PixelMode;
@@ -106,8 +107,9 @@ fn points_of(t: &Triangulation, vertices: &[VertexId]) -> Vec<[f64; 2]> {
     vertices.iter().map(|&v| t.point(v)).collect()
 }
 
-/// The curves in coordinates (GeoJSON: a Polygon per closed curve, a LineString per open
-/// one), with the method and counts as properties.
+/// The curves in coordinates: the closed ones nested by containment into polygons
+/// (exteriors counter-clockwise, holes clockwise), the open ones as curves; the method and
+/// counts as properties.
 pub(super) fn geometry(name: &str, t: &Triangulation, result: &CurveReconstruction) -> Geometry {
     let mut properties = serde_json::Map::new();
     properties.insert("method".into(), name.into());
@@ -116,16 +118,17 @@ pub(super) fn geometry(name: &str, t: &Triangulation, result: &CurveReconstructi
         "branch_vertices".into(),
         result.curves.branch_vertices.len().into(),
     );
-    let curves = result
-        .curves
-        .curves
+    let (closed, open): (Vec<_>, Vec<_>) = result.curves.curves.iter().partition(|c| c.closed);
+    let rings: Vec<Vec<[f64; 2]>> = closed.iter().map(|c| points_of(t, &c.vertices)).collect();
+    let curves = open
         .iter()
         .map(|c| CoordinateCurve {
-            closed: c.closed,
+            closed: false,
             points: points_of(t, &c.vertices),
         })
         .collect();
     Geometry {
+        polygons: nest(&rings),
         curves,
         properties,
         ..Geometry::default()

@@ -1,37 +1,140 @@
 //! `delaunay`, `voronoi` and `hull`: the triangulation itself as the result.
 
+use super::RunArgs;
 use super::error::CliError;
 use super::geometry::Geometry;
 use super::pipeline::{Job, Method, Solution, ms};
 use super::report::{plural, short};
-use outliner::delaunay::Triangulation;
-use outliner::geometry::{Point, Polygon};
+use clap::Args;
+use outliner::delaunay::{Triangulation, VertexId};
+use outliner::geometry::{BoundingBox, Point, Polygon};
 use outliner::io::json::Output;
 use outliner::render::Scene;
 use std::time::Instant;
 
 /// Which result of the triangulation a run produces.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Kind {
     /// Triangles, edges, hull.
     Delaunay,
-    /// The triangulation plus the Voronoi vertices and cells.
-    Voronoi,
+    /// The triangulation plus the Voronoi vertices and cells; cells written as polygons
+    /// are clipped to `bounds` (default: the points' box, enlarged).
+    Voronoi {
+        /// The clipping box, in the method's coordinates.
+        bounds: Option<BoundingBox>,
+    },
     /// The hull and its polygon.
     Hull,
+}
+
+/// Options of `voronoi`.
+#[derive(Debug, Args)]
+pub struct VoronoiArgs {
+    /// The box the cells written as polygons (.geojson, .wkt, .shp) are clipped to:
+    /// XMIN,YMIN,XMAX,YMAX (default: the points' bounding box enlarged by a tenth of its
+    /// larger side on every side).
+    #[arg(long, value_name = "XMIN,YMIN,XMAX,YMAX", value_parser = parse_bounds, allow_hyphen_values = true, help_heading = "GIS output")]
+    pub bounds: Option<BoundingBox>,
+
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+/// Reads `XMIN,YMIN,XMAX,YMAX`: four finite numbers, the minimum below the maximum.
+fn parse_bounds(text: &str) -> Result<BoundingBox, String> {
+    let numbers: Vec<f64> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("{text:?} is not four numbers XMIN,YMIN,XMAX,YMAX"))?;
+    let &[x0, y0, x1, y1] = numbers.as_slice() else {
+        return Err(format!(
+            "{text:?} has {} numbers; give four: XMIN,YMIN,XMAX,YMAX",
+            numbers.len()
+        ));
+    };
+    if !numbers.iter().all(|v| v.is_finite()) {
+        return Err(format!("{text:?}: every bound must be a finite number"));
+    }
+    if x0 >= x1 || y0 >= y1 {
+        return Err(format!(
+            "{text:?}: XMIN must be below XMAX and YMIN below YMAX"
+        ));
+    }
+    Ok(BoundingBox {
+        min: [x0, y0],
+        max: [x1, y1],
+    })
+}
+
+/// The points' box enlarged by a tenth of its larger side on every side (by 1 when all
+/// points coincide), so that every cell reaches past its site.
+fn default_bounds(points: &[Point]) -> Option<BoundingBox> {
+    let b = BoundingBox::of(points)?;
+    let side = (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]);
+    let margin = if side > 0.0 { side / 10.0 } else { 1.0 };
+    Some(BoundingBox {
+        min: [b.min[0] - margin, b.min[1] - margin],
+        max: [b.max[0] + margin, b.max[1] + margin],
+    })
+}
+
+/// The Delaunay triangles as counter-clockwise polygons, each its own feature with its
+/// number (`triangle`, as in the JSON's `triangles`) and corners (`vertices`, input
+/// indices).
+fn triangle_geometry(t: &Triangulation) -> Geometry {
+    let mut geometry = Geometry::default();
+    for (k, corners) in t.triangles().enumerate() {
+        geometry.polygons.push(Polygon {
+            exterior: corners.iter().map(|&v| t.point(v)).collect(),
+            holes: Vec::new(),
+        });
+        let mut own = serde_json::Map::new();
+        own.insert("triangle".into(), k.into());
+        let indices: Vec<usize> = corners.iter().map(|v| v.index()).collect();
+        own.insert("vertices".into(), indices.into());
+        geometry.polygon_properties.push(own);
+    }
+    geometry
+}
+
+/// The Voronoi cells clipped to `bounds`, counter-clockwise, each its own feature with
+/// the input index of its site (`point`); a cell outside the box, and the cell of a
+/// duplicate point (it is its first copy's), is left out.
+fn cell_geometry(t: &Triangulation, bounds: BoundingBox) -> Geometry {
+    let voronoi = t.voronoi();
+    let mut geometry = Geometry::default();
+    for i in 0..t.points().len() {
+        let mut cell = voronoi.clipped_cell(VertexId::from_index(i), bounds);
+        cell.dedup();
+        while cell.len() > 1 && cell.first() == cell.last() {
+            cell.pop();
+        }
+        if cell.len() < 3 {
+            continue;
+        }
+        geometry.polygons.push(Polygon {
+            exterior: cell,
+            holes: Vec::new(),
+        });
+        let mut own = serde_json::Map::new();
+        own.insert("point".into(), i.into());
+        geometry.polygon_properties.push(own);
+    }
+    geometry
 }
 
 impl Method for Kind {
     fn name(&self) -> &'static str {
         match self {
             Kind::Delaunay => "delaunay",
-            Kind::Voronoi => "voronoi",
+            Kind::Voronoi { .. } => "voronoi",
             Kind::Hull => "hull",
         }
     }
 
     fn has_geometry(&self) -> bool {
-        *self == Kind::Hull
+        true
     }
 
     fn solve(&self, job: &Job<'_>) -> Result<Solution, CliError> {
@@ -44,15 +147,33 @@ impl Method for Kind {
         if job.want.picture {
             solution.picture = scene(*self, t);
         }
-        if job.want.geometry && *self == Kind::Hull {
-            let mut geometry = Geometry::default();
-            if !t.is_collinear() {
-                geometry.polygons.push(Polygon {
-                    exterior: t.hull().iter().map(|&v| t.point(v)).collect(),
-                    holes: Vec::new(),
-                });
-            }
-            geometry.properties.insert("method".into(), "hull".into());
+        if job.want.geometry {
+            let mut geometry = match *self {
+                Kind::Delaunay => triangle_geometry(t),
+                Kind::Voronoi { bounds } => {
+                    if bounds.is_some() && job.geographic {
+                        return Err(CliError::Usage(format!(
+                            "{}: --bounds is not supported for longitude/latitude input (the cells are made in local metres); give --planar to clip in degrees",
+                            job.input
+                        )));
+                    }
+                    let bounds = bounds.or_else(|| default_bounds(t.points()));
+                    bounds.map_or_else(Geometry::default, |b| cell_geometry(t, b))
+                }
+                Kind::Hull => {
+                    let mut geometry = Geometry::default();
+                    if !t.is_collinear() {
+                        geometry.polygons.push(Polygon {
+                            exterior: t.hull().iter().map(|&v| t.point(v)).collect(),
+                            holes: Vec::new(),
+                        });
+                    }
+                    geometry
+                }
+            };
+            geometry
+                .properties
+                .insert("method".into(), self.name().into());
             solution.geometry = Some(geometry);
         }
         Ok(solution)
@@ -68,7 +189,7 @@ fn output(kind: Kind, t: &Triangulation, lists: bool) -> (Output, Vec<(&'static 
     match kind {
         Kind::Delaunay if lists => out = out.with_triangles(t).with_edges(t).with_hull(t),
         Kind::Delaunay => out = out.with_hull(t),
-        Kind::Voronoi => {
+        Kind::Voronoi { .. } => {
             let start = Instant::now();
             let voronoi = t.voronoi();
             out = out
@@ -118,7 +239,7 @@ fn ring_measures(ring: &[Point], closed: bool) -> (f64, f64) {
 fn scene(kind: Kind, t: &Triangulation) -> Scene {
     match kind {
         Kind::Delaunay => Scene::delaunay(t),
-        Kind::Voronoi => Scene::voronoi(t),
+        Kind::Voronoi { .. } => Scene::voronoi(t),
         Kind::Hull => Scene::hull(t),
     }
 }
@@ -139,7 +260,7 @@ fn summary(kind: Kind, out: &Output, t: &Triangulation) -> String {
             plural(t.triangle_count(), "triangle", "triangles"),
             plural(t.edge_count(), "edge", "edges"),
         ),
-        Kind::Voronoi => {
+        Kind::Voronoi { .. } => {
             let cells = out.cells.as_ref().map_or(0, Vec::len);
             let unbounded = out
                 .cells
@@ -180,6 +301,20 @@ mod tests {
             summary(Kind::Delaunay, &whole, &t),
             summary(Kind::Delaunay, &counted, &t)
         );
+    }
+
+    #[test]
+    fn bounds_are_four_ordered_numbers() {
+        let b = parse_bounds("-1,-2.5,3,4").unwrap();
+        assert_eq!((b.min, b.max), ([-1.0, -2.5], [3.0, 4.0]));
+        assert!(parse_bounds("1,2,3").unwrap_err().contains("has 3 numbers"));
+        assert!(
+            parse_bounds("0,0,x,1")
+                .unwrap_err()
+                .contains("not four numbers")
+        );
+        assert!(parse_bounds("1,0,0,1").unwrap_err().contains("below"));
+        assert!(parse_bounds("0,0,inf,1").unwrap_err().contains("finite"));
     }
 
     #[test]

@@ -3,8 +3,11 @@
 use outliner::geometry::simplify::{Path, SimplifyError, simplify_paths};
 use outliner::geometry::{Point, Polygon};
 use outliner::io::crs::Crs;
-use outliner::io::geojson::{self, CoordinateCurve};
+use outliner::io::geojson::{self, CoordinateCurve, Feature, Shape};
+use outliner::io::json::Output;
 use outliner::io::wkt;
+use serde_json::{Map, Value};
+use std::borrow::Cow;
 
 /// A result in coordinates for the GIS formats: polygons with holes, curves, loose points,
 /// and the properties (method, parameters, measures) GeoJSON carries along.
@@ -12,95 +15,83 @@ use outliner::io::wkt;
 pub struct Geometry {
     /// Polygons with holes (exteriors counter-clockwise, holes clockwise).
     pub polygons: Vec<Polygon>,
-    /// Open or closed curves.
+    /// Per-polygon properties, one per polygon, when each polygon is a feature of its
+    /// own (Delaunay triangles, Voronoi cells: polygons that share edges, which one
+    /// MultiPolygon may not); empty when the polygons together are one feature.
+    pub polygon_properties: Vec<Map<String, Value>>,
+    /// Curves (the open ones of a curve reconstruction: its closed ones are polygons).
     pub curves: Vec<CoordinateCurve>,
     /// Loose points (such as an α-shape's isolated points).
     pub points: Vec<Point>,
-    /// GeoJSON properties of every feature.
-    pub properties: serde_json::Map<String, serde_json::Value>,
-    /// The projected CRS the coordinates are in, when the input named one (GeoJSON writes
-    /// it as the legacy `crs` member; longitude/latitude needs none).
+    /// Properties of every feature of this result.
+    pub properties: Map<String, Value>,
+    /// The CRS the coordinates are in, when the input named one (GeoJSON writes a
+    /// projected one as the legacy `crs` member, a shapefile gets its `.prj`).
     pub crs: Option<Crs>,
 }
 
 impl Geometry {
-    /// The GeoJSON text: one Polygon/MultiPolygon feature, one feature per curve, and one
-    /// MultiPoint feature for loose points, in one FeatureCollection (polygons only, or
-    /// curves only, as [`geojson::polygons`] and [`geojson::curves`] write them), with the
-    /// legacy `crs` member naming a projected input's EPSG code.
-    pub fn to_geojson(&self) -> String {
-        let text = self.features();
-        let Some(code) = self.crs.as_ref().and_then(Crs::epsg) else {
-            return text;
+    /// The result's features: the polygons as one (Multi)Polygon (an empty MultiPolygon
+    /// when the result has nothing at all, so that its properties are written), or one
+    /// Polygon each with its own properties; a LineString per curve (property `curve`,
+    /// numbered from 0); a MultiPoint of the loose points.
+    pub fn features(&self) -> Vec<Feature<'_>> {
+        let mut features = Vec::new();
+        let shared = || Cow::Borrowed(&self.properties);
+        let with = |own: &Map<String, Value>| {
+            let mut properties = self.properties.clone();
+            properties.extend(own.iter().map(|(k, v)| (k.clone(), v.clone())));
+            Cow::Owned(properties)
         };
-        let mut value: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
-        if let Some(object) = value.as_object_mut() {
-            object.insert(
-                "crs".into(),
-                serde_json::json!({
-                    "type": "name",
-                    "properties": {"name": format!("urn:ogc:def:crs:EPSG::{code}")}
-                }),
-            );
+        if self.polygon_properties.len() == self.polygons.len() && !self.polygons.is_empty() {
+            for (polygon, own) in self.polygons.iter().zip(&self.polygon_properties) {
+                features.push(Feature {
+                    shape: Shape::Polygons(std::slice::from_ref(polygon)),
+                    properties: with(own),
+                });
+            }
+        } else if !self.polygons.is_empty() || (self.curves.is_empty() && self.points.is_empty()) {
+            features.push(Feature {
+                shape: Shape::Polygons(&self.polygons),
+                properties: shared(),
+            });
         }
-        value.to_string()
+        for (k, curve) in self.curves.iter().enumerate() {
+            let mut own = Map::new();
+            own.insert("curve".into(), k.into());
+            features.push(Feature {
+                shape: Shape::Line(curve),
+                properties: with(&own),
+            });
+        }
+        if !self.points.is_empty() {
+            features.push(Feature {
+                shape: Shape::Points(&self.points),
+                properties: shared(),
+            });
+        }
+        features
     }
 
-    /// The FeatureCollection of [`Geometry::to_geojson`] without a `crs` member.
-    fn features(&self) -> String {
+    /// The WKT of this result: `POLYGON`/`MULTIPOLYGON` for polygons only (a
+    /// `GEOMETRYCOLLECTION` of `POLYGON`s when each is a feature of its own, since they
+    /// share edges), `MULTILINESTRING` for curves only, otherwise a `GEOMETRYCOLLECTION`
+    /// of the polygons, the curves and a `MULTIPOINT` of the loose points.
+    pub fn to_wkt(&self) -> String {
+        let tiles = !self.polygon_properties.is_empty();
         let (polygons, curves, points) = (
             !self.polygons.is_empty(),
             !self.curves.is_empty(),
             !self.points.is_empty(),
         );
-        if !curves && !points {
-            return geojson::polygons(&self.polygons, &self.properties);
-        }
-        if curves && !polygons && !points {
-            return geojson::curves(&self.curves, &self.properties);
-        }
-        let features = |text: String| -> Vec<serde_json::Value> {
-            let mut value: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
-            match value.get_mut("features").map(serde_json::Value::take) {
-                Some(serde_json::Value::Array(features)) => features,
-                _ => Vec::new(),
+        let polygon_parts = || -> Vec<String> {
+            if tiles {
+                self.polygons.iter().map(wkt::polygon).collect()
+            } else {
+                vec![wkt::polygons(&self.polygons)]
             }
         };
-        let mut all = Vec::new();
-        if polygons {
-            all.extend(features(geojson::polygons(
-                &self.polygons,
-                &self.properties,
-            )));
-        }
-        if curves {
-            all.extend(features(geojson::curves(&self.curves, &self.properties)));
-        }
-        if points {
-            let coordinates: Vec<serde_json::Value> = self
-                .points
-                .iter()
-                .map(|p| serde_json::json!([p[0], p[1]]))
-                .collect();
-            all.push(serde_json::json!({
-                "type": "Feature",
-                "geometry": {"type": "MultiPoint", "coordinates": coordinates},
-                "properties": self.properties,
-            }));
-        }
-        serde_json::json!({"type": "FeatureCollection", "features": all}).to_string()
-    }
-
-    /// The WKT text: `POLYGON`/`MULTIPOLYGON` for polygons only, `MULTILINESTRING` for
-    /// curves only, otherwise a `GEOMETRYCOLLECTION` of the polygons, the curves and a
-    /// `MULTIPOINT` of the loose points.
-    pub fn to_wkt(&self) -> String {
-        let (polygons, curves, points) = (
-            !self.polygons.is_empty(),
-            !self.curves.is_empty(),
-            !self.points.is_empty(),
-        );
-        if !curves && !points {
+        if !curves && !points && !tiles {
             return wkt::polygons(&self.polygons);
         }
         if curves && !polygons && !points {
@@ -108,18 +99,16 @@ impl Geometry {
         }
         let mut parts = Vec::new();
         if polygons {
-            parts.push(wkt::polygons(&self.polygons));
+            parts.extend(polygon_parts());
         }
         if curves {
             parts.push(wkt::curves(&self.curves));
         }
         if points {
-            let list: Vec<String> = self
-                .points
-                .iter()
-                .map(|p| format!("({} {})", p[0], p[1]))
-                .collect();
-            parts.push(format!("MULTIPOINT ({})", list.join(", ")));
+            parts.push(wkt::points(&self.points));
+        }
+        if parts.is_empty() {
+            return "GEOMETRYCOLLECTION EMPTY".into();
         }
         format!("GEOMETRYCOLLECTION ({})", parts.join(", "))
     }
@@ -188,4 +177,38 @@ pub fn round_point(p: Point, digits: u32) -> Point {
             x
         }
     })
+}
+
+/// The GeoJSON FeatureCollection of every result's features, with the legacy `crs` member
+/// naming the EPSG code of a projected CRS (longitude/latitude, RFC 7946's default, needs
+/// none).
+pub fn to_geojson(results: &[Geometry]) -> String {
+    let features: Vec<Feature<'_>> = results.iter().flat_map(Geometry::features).collect();
+    let projected = results
+        .iter()
+        .filter_map(|r| r.crs.as_ref())
+        .find(|crs| crs.is_geographic() == Some(false))
+        .and_then(Crs::epsg);
+    geojson::feature_collection(&features, projected)
+}
+
+/// The WKT of every result, one a line.
+pub fn to_wkt(results: &[Geometry]) -> String {
+    results
+        .iter()
+        .map(Geometry::to_wkt)
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The JSON result with its coordinate fields (the Voronoi vertices, the denoised
+/// positions) rounded by [`round_point`]; indices, directions and measures unchanged.
+pub fn rounded_output(mut out: Output, digits: u32) -> Output {
+    for v in out.vertices.iter_mut().flatten() {
+        *v = round_point(*v, digits);
+    }
+    for d in out.denoised.iter_mut().flatten() {
+        d.point = round_point(d.point, digits);
+    }
+    out
 }

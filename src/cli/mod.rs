@@ -49,7 +49,7 @@ pub enum Command {
     /// The Delaunay triangulation: triangles, edges (each once), convex hull.
     Delaunay(RunArgs),
     /// The Voronoi diagram: the triangulation plus Voronoi vertices and cells.
-    Voronoi(RunArgs),
+    Voronoi(delaunay::VoronoiArgs),
     /// The convex hull, counter-clockwise, points on hull edges included.
     Hull(RunArgs),
     /// The α-shape at a radius, a squared radius or the optimal radius: polygons with holes.
@@ -96,13 +96,20 @@ pub struct RunArgs {
     pub input: PathBuf,
 
     /// Write a result file; repeatable. The format follows the extension: .json, .png,
-    /// .svg, .geojson, .wkt, .shp (with .shx and .dbf), .csv, .obj.
+    /// .svg, .geojson, .wkt, .shp (with .shx, .dbf and a .prj when the CRS is known),
+    /// .csv, .obj; `-` is standard output, in the format --output-format names.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: Vec<PathBuf>,
 
     /// Print the JSON result to standard output.
     #[arg(long)]
     pub json: bool,
+
+    /// The format of `-o -`, the output written to standard output: json, geojson, wkt,
+    /// csv, obj, svg or png (a shapefile is several files). Messages and warnings go to
+    /// standard error, so standard output holds this output alone.
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    pub output_format: Option<targets::Format>,
 
     /// Image width in pixels (default 1024, or from --height by the aspect ratio).
     #[arg(long, value_name = "PIXELS", value_parser = clap::value_parser!(u32).range(1..=16384))]
@@ -125,7 +132,9 @@ pub struct RunArgs {
     #[arg(long, value_name = "TOLERANCE", help_heading = "GIS output")]
     pub simplify: Option<f64>,
 
-    /// Round the coordinates written as .geojson, .wkt, .csv and .obj to DIGITS decimals.
+    /// Round the coordinates written as .geojson, .wkt, .shp, .csv and .obj and the JSON's
+    /// coordinates (Voronoi vertices, denoised points) to DIGITS decimals; in .svg, the
+    /// pixel coordinates (default 2 decimals).
     #[arg(long, value_name = "DIGITS", value_parser = clap::value_parser!(u32).range(0..=17), help_heading = "GIS output")]
     pub precision: Option<u32>,
 
@@ -338,7 +347,12 @@ fn named(
 pub fn execute(cli: &Cli) -> Result<(), CliError> {
     match &cli.command {
         Command::Delaunay(args) => run(&delaunay::Kind::Delaunay, args, cli.quiet),
-        Command::Voronoi(args) => run(&delaunay::Kind::Voronoi, args, cli.quiet),
+        Command::Voronoi(args) => {
+            let kind = delaunay::Kind::Voronoi {
+                bounds: args.bounds,
+            };
+            run(&kind, &args.run, cli.quiet)
+        }
         Command::Hull(args) => run(&delaunay::Kind::Hull, args, cli.quiet),
         Command::Alpha(args) => run(&alpha::Alpha::new(args)?, &args.run, cli.quiet),
         Command::Chi(args) => run(&chi::Chi::new(args)?, &args.run, cli.quiet),

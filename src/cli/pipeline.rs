@@ -11,7 +11,7 @@ use super::RunArgs;
 use super::atomic::check_outputs;
 use super::error::CliError;
 use super::geographic::{Projected, is_geographic};
-use super::geometry::{Geometry, round_point};
+use super::geometry::{Geometry, round_point, rounded_output};
 use super::progress;
 use super::read::{input_name, read_input};
 use super::report::format_ms;
@@ -70,6 +70,9 @@ pub struct Job<'a> {
     pub want: Want,
     /// The points read, in the coordinates the method works in, with their origins.
     pub points: &'a InputPoints,
+    /// Whether the input is longitude/latitude, projected to local metres for the method
+    /// (so that parameters in the input's coordinates do not apply as they are).
+    pub geographic: bool,
     /// The triangulation of `points` and its milliseconds, once made.
     triangulation: OnceCell<(Triangulation, f64)>,
 }
@@ -81,6 +84,7 @@ impl<'a> Job<'a> {
             input,
             want,
             points,
+            geographic: false,
             triangulation: OnceCell::new(),
         }
     }
@@ -129,7 +133,7 @@ pub fn ms(clock: Instant) -> f64 {
 /// Runs a method on the input of `args` and writes what `args` asks for: longitude/latitude
 /// input is projected to local metres for the solve step and its results projected back.
 pub fn run(method: &dyn Method, args: &RunArgs, quiet: bool) -> Result<(), CliError> {
-    let targets = targets(&args.output)?;
+    let targets = targets(&args.output, args.output_format, args.json)?;
     check_geometry_targets(method.name(), &targets, method.has_geometry())?;
     let outputs: Vec<&Path> = targets.iter().map(Target::path).collect();
     check_outputs(&[args.input.as_path()], &outputs)?;
@@ -147,7 +151,8 @@ pub fn run(method: &dyn Method, args: &RunArgs, quiet: bool) -> Result<(), CliEr
         picture: targets.iter().any(Target::is_picture),
         geometry: targets.iter().any(Target::is_geometry),
     };
-    let job = Job::new(&input, want, &read);
+    let mut job = Job::new(&input, want, &read);
+    job.geographic = projected.is_some();
     let mut solution = method.solve(&job)?;
     let delaunay = job.triangulation_ms().map(|ms| ("delaunay", ms));
     let mut out = solution.output;
@@ -168,24 +173,31 @@ pub fn run(method: &dyn Method, args: &RunArgs, quiet: bool) -> Result<(), CliEr
         out = projected.output_back(out);
         solution.geometry = solution.geometry.map(|g| projected.geometry_back(g));
         summary = format!("{summary}, {}", projected.summary());
-    } else if let Some(geometry) = &mut solution.geometry {
-        geometry.crs = read.crs.clone();
+    }
+    if let Some(geometry) = &mut solution.geometry {
+        // Longitude/latitude input is written back in its own CRS, WGS 84 unless it names one.
+        geometry.crs = match (&read.crs, projected.is_some()) {
+            (None, true) => Some(outliner::io::crs::Crs::Epsg(4326)),
+            (crs, _) => crs.clone(),
+        };
     }
     let mut points: &[Point] = projected.as_ref().map_or(&read.points, |p| p.original());
     let rounded;
     if let Some(digits) = args.precision {
         solution.geometry = solution.geometry.map(|g| g.rounded(digits));
+        out = rounded_output(out, digits);
         rounded = points
             .iter()
             .map(|&p| round_point(p, digits))
             .collect::<Vec<_>>();
         points = &rounded;
     }
+    let geometries: Vec<Geometry> = solution.geometry.into_iter().collect();
     let delivery = Delivery {
         out: &out,
         points,
         picture: &solution.picture,
-        geometry: solution.geometry.as_ref(),
+        geometries: &geometries,
     };
     let summary = summarize.then(|| format!("{summary}, {}", format_ms(total)));
     deliver(&targets, &delivery, args, summary)

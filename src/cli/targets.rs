@@ -4,69 +4,110 @@
 use super::RunArgs;
 use super::atomic::Staged;
 use super::error::CliError;
-use super::geometry::Geometry;
+use super::geometry::{self, Geometry};
 use super::progress;
+use super::report::plural;
+use clap::ValueEnum;
 use outliner::geometry::Point;
+use outliner::io::crs::Crs;
+use outliner::io::geojson::{Feature, Shape};
 use outliner::io::json::Output;
 use outliner::io::{csv, obj, svg};
 use outliner::render::{Scene, png};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// An output file and its format.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Target {
+/// The formats of the outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
     /// The JSON result object.
-    Json(PathBuf),
+    Json,
     /// A PNG picture.
-    Png(PathBuf),
+    Png,
     /// An SVG picture.
-    Svg(PathBuf),
-    /// GeoJSON of the result's polygons and curves (commands that produce them).
-    Geojson(PathBuf),
-    /// Well-known text of the result's polygons and curves (commands that produce them).
-    Wkt(PathBuf),
+    Svg,
+    /// GeoJSON of the result's polygons and curves.
+    Geojson,
+    /// Well-known text of the result's polygons and curves.
+    Wkt,
     /// The result's edges, one a line with both endpoints.
-    Csv(PathBuf),
+    Csv,
     /// The result's curves, rings or edges as OBJ lines over every input point.
-    Obj(PathBuf),
-    /// An ESRI shapefile (.shp, .shx, .dbf) of the result's polygons, else its curves.
-    Shp(PathBuf),
+    Obj,
+    /// An ESRI shapefile (.shp, .shx, .dbf, .prj): several files, so never standard output.
+    #[value(skip)]
+    Shp,
+}
+
+impl Format {
+    /// The format of an extension (lower case, without the dot).
+    fn of_extension(ext: &str) -> Option<Format> {
+        Some(match ext {
+            "json" => Format::Json,
+            "png" => Format::Png,
+            "svg" => Format::Svg,
+            "geojson" => Format::Geojson,
+            "wkt" => Format::Wkt,
+            "csv" => Format::Csv,
+            "obj" => Format::Obj,
+            "shp" => Format::Shp,
+            _ => return None,
+        })
+    }
+
+    /// Its usual extension.
+    fn extension(self) -> &'static str {
+        match self {
+            Format::Json => "json",
+            Format::Png => "png",
+            Format::Svg => "svg",
+            Format::Geojson => "geojson",
+            Format::Wkt => "wkt",
+            Format::Csv => "csv",
+            Format::Obj => "obj",
+            Format::Shp => "shp",
+        }
+    }
+}
+
+/// An output: a file (or `-`, standard output) and its format.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Target {
+    /// The format.
+    pub format: Format,
+    /// The file, `-` for standard output.
+    path: PathBuf,
 }
 
 impl Target {
-    /// The file.
+    /// The file (`-` for standard output).
     pub fn path(&self) -> &Path {
-        match self {
-            Target::Json(p)
-            | Target::Png(p)
-            | Target::Svg(p)
-            | Target::Geojson(p)
-            | Target::Csv(p)
-            | Target::Obj(p)
-            | Target::Shp(p)
-            | Target::Wkt(p) => p,
-        }
+        &self.path
     }
 
-    /// Whether this is a GIS format (.geojson, .wkt, .shp), which needs polygons or curves.
+    /// Whether this target is standard output.
+    pub fn is_stdout(&self) -> bool {
+        self.path.as_os_str() == "-"
+    }
+
+    /// Whether this is a GIS format (GeoJSON, WKT, shapefile), which needs polygons or curves.
     pub fn is_geometry(&self) -> bool {
-        matches!(self, Target::Geojson(_) | Target::Wkt(_) | Target::Shp(_))
+        matches!(self.format, Format::Geojson | Format::Wkt | Format::Shp)
     }
 
-    /// Whether this target is a picture (.png, .svg), drawn from the command's scene.
+    /// Whether this target is a picture (PNG, SVG), drawn from the command's scene.
     pub fn is_picture(&self) -> bool {
-        matches!(self, Target::Png(_) | Target::Svg(_))
+        matches!(self.format, Format::Png | Format::Svg)
     }
 
-    /// Whether this target is written from the JSON result (.json, .csv, .obj).
+    /// Whether this target is written from the JSON result (JSON, CSV, OBJ).
     pub fn is_from_output(&self) -> bool {
-        matches!(self, Target::Json(_) | Target::Csv(_) | Target::Obj(_))
+        matches!(self.format, Format::Json | Format::Csv | Format::Obj)
     }
 }
 
-/// Refuses .geojson and .wkt outputs for a command whose result has no polygons or curves,
-/// before any work is done.
+/// Refuses GIS outputs for a command whose result has no polygons or curves, before any
+/// work is done.
 pub fn check_geometry_targets(
     command: &str,
     targets: &[Target],
@@ -79,10 +120,9 @@ pub fn check_geometry_targets(
 }
 
 fn not_produced(command: &str, target: &Target) -> CliError {
-    let path = target.path();
     CliError::OutputNotProduced {
-        path: path.display().to_string(),
-        ext: extension(path),
+        path: target.path.display().to_string(),
+        ext: target.format.extension().to_owned(),
         command: command.to_owned(),
     }
 }
@@ -94,73 +134,122 @@ pub fn extension(path: &Path) -> String {
         .unwrap_or_default()
 }
 
-/// The format of each output file, by extension, checked before any work is done.
-pub fn targets(outputs: &[PathBuf]) -> Result<Vec<Target>, CliError> {
+/// The format of each output, checked before any work is done: a file's by its
+/// extension; `-` (standard output, at most once) by `stdout_format`, which is given
+/// exactly when `-` is, and not together with `--json` (both would go to standard output).
+pub fn targets(
+    outputs: &[PathBuf],
+    stdout_format: Option<Format>,
+    json: bool,
+) -> Result<Vec<Target>, CliError> {
+    let streams = outputs.iter().filter(|p| p.as_os_str() == "-").count();
+    if streams > 1 {
+        return Err(CliError::Usage(
+            "-o - is given more than once: only one output can go to standard output".into(),
+        ));
+    }
+    match (streams, stdout_format) {
+        (1, None) => {
+            return Err(CliError::Usage(
+                "-o - writes to standard output and needs --output-format FORMAT (json, geojson, wkt, csv, obj, svg or png)".into(),
+            ));
+        }
+        (0, Some(_)) => {
+            return Err(CliError::Usage(
+                "--output-format names the format of -o - (standard output); a file's format follows its extension".into(),
+            ));
+        }
+        (1, Some(_)) if json => {
+            return Err(CliError::Usage(
+                "--json and -o - both write to standard output: give one of them".into(),
+            ));
+        }
+        _ => {}
+    }
     outputs
         .iter()
         .map(|path| {
-            let ext = extension(path);
-            let shown = path.display().to_string();
-            match ext.as_str() {
-                "json" => Ok(Target::Json(path.clone())),
-                "png" => Ok(Target::Png(path.clone())),
-                "svg" => Ok(Target::Svg(path.clone())),
-                "geojson" => Ok(Target::Geojson(path.clone())),
-                "wkt" => Ok(Target::Wkt(path.clone())),
-                "csv" => Ok(Target::Csv(path.clone())),
-                "obj" => Ok(Target::Obj(path.clone())),
-                "shp" => Ok(Target::Shp(path.clone())),
-                _ => Err(CliError::UnknownOutput { path: shown, ext }),
+            let format = if path.as_os_str() == "-" {
+                stdout_format
+            } else {
+                Format::of_extension(&extension(path))
+            };
+            match format {
+                Some(format) => Ok(Target {
+                    format,
+                    path: path.clone(),
+                }),
+                None => Err(CliError::UnknownOutput {
+                    path: path.display().to_string(),
+                    ext: extension(path),
+                }),
             }
         })
         .collect()
 }
 
-/// Writes one result file into `staged`; .geojson and .wkt come from `geometry`, and are
-/// refused when there is none.
-#[allow(clippy::too_many_arguments)]
-pub fn write_target(
-    staged: &mut Staged,
-    target: &Target,
-    out: &Output,
-    points: &[Point],
-    scene: &Scene,
-    geometry: Option<&Geometry>,
-    width: Option<u32>,
-    height: Option<u32>,
-) -> Result<(), CliError> {
-    let (w, h) = scene.image_size(width, height);
-    let path = target.path();
-    let _stage = progress::stage(format!("writing {}", path.display()));
-    let bytes = match target {
-        Target::Csv(_) => csv::edges(points, &edges_of(out)).into_bytes(),
-        Target::Obj(_) => obj::lines(points, &obj_chains(out)).into_bytes(),
-        Target::Geojson(_) | Target::Wkt(_) => {
-            let Some(geometry) = geometry else {
-                return Err(not_produced(&out.command, target));
-            };
-            let mut text = if matches!(target, Target::Wkt(_)) {
-                geometry.to_wkt()
-            } else {
-                geometry.to_geojson()
-            };
-            text.push('\n');
-            text.into_bytes()
+/// What a target holds, made before anything is written.
+enum Content {
+    /// Bytes made in memory.
+    Bytes(Vec<u8>),
+    /// The JSON result, written straight to the file.
+    Json,
+}
+
+/// The content of a target other than a shapefile; GIS formats are refused when the
+/// result has no geometry.
+fn content(target: &Target, result: &Delivery<'_>, args: &RunArgs) -> Result<Content, CliError> {
+    let out = result.out;
+    let (w, h) = result.picture.image_size(args.width, args.height);
+    let geometry_text = |wkt: bool| {
+        if result.geometries.is_empty() {
+            return Err(not_produced(&out.command, target));
         }
-        Target::Shp(_) => {
-            let Some(geometry) = geometry else {
-                return Err(not_produced(&out.command, target));
-            };
-            return write_shapefile(staged, path, geometry);
-        }
-        Target::Json(_) => return staged.write(path, |file| out.write(file)),
-        Target::Png(_) => png::encode(scene, w, h).map_err(|error| CliError::Render {
-            path: path.display().to_string(),
+        let mut text = if wkt {
+            geometry::to_wkt(result.geometries)
+        } else {
+            geometry::to_geojson(result.geometries)
+        };
+        text.push('\n');
+        Ok(text.into_bytes())
+    };
+    Ok(Content::Bytes(match target.format {
+        Format::Json => return Ok(Content::Json),
+        Format::Csv => csv::edges(result.points, &edges_of(out)).into_bytes(),
+        Format::Obj => obj::lines(result.points, &obj_chains(out)).into_bytes(),
+        Format::Geojson => geometry_text(false)?,
+        Format::Wkt => geometry_text(true)?,
+        Format::Png => png::encode(result.picture, w, h).map_err(|error| CliError::Render {
+            path: target.path.display().to_string(),
             error,
         })?,
-        Target::Svg(_) => svg::to_string(scene, w, h).into_bytes(),
-    };
-    staged.write(path, |file| file.write_all(&bytes))
+        Format::Svg => {
+            let digits = args.precision.map_or(2, |d| d as usize);
+            svg::to_string_with_precision(result.picture, w, h, digits).into_bytes()
+        }
+        Format::Shp => return Err(not_produced(&out.command, target)),
+    }))
+}
+
+/// Writes one result file into `staged`.
+fn write_target(
+    staged: &mut Staged,
+    target: &Target,
+    result: &Delivery<'_>,
+    args: &RunArgs,
+) -> Result<(), CliError> {
+    let path = target.path();
+    let _stage = progress::stage(format!("writing {}", path.display()));
+    if target.format == Format::Shp {
+        if result.geometries.is_empty() {
+            return Err(not_produced(&result.out.command, target));
+        }
+        return write_shapefile(staged, path, result.geometries);
+    }
+    match content(target, result, args)? {
+        Content::Bytes(bytes) => staged.write(path, |file| file.write_all(&bytes)),
+        Content::Json => staged.write(path, |file| result.out.write(file)),
+    }
 }
 
 /// The edges a CSV file lists: the result's edges, or else the segments of what an OBJ
@@ -184,26 +273,73 @@ fn edges_of(out: &Output) -> Vec<[usize; 2]> {
 }
 
 /// A shapefile holds one kind of shape: the polygons when there are any, else the curves
-/// (closed ones repeat their first vertex), else the loose points.
-fn write_shapefile(staged: &mut Staged, path: &Path, geometry: &Geometry) -> Result<(), CliError> {
+/// (closed ones repeat their first vertex), else the loose points (a warning names what
+/// is left out), each a record with its feature's properties; and a `.prj` when the CRS
+/// is one we can write as WKT (a warning says when it is not).
+fn write_shapefile(
+    staged: &mut Staged,
+    path: &Path,
+    geometries: &[Geometry],
+) -> Result<(), CliError> {
     use outliner::io::shapefile_write::{self, Shapes};
-    let shapes = if !geometry.polygons.is_empty() {
-        Shapes::Polygons(geometry.polygons.clone())
-    } else if !geometry.curves.is_empty() {
-        Shapes::Lines(
-            geometry
-                .curves
-                .iter()
-                .map(|c| {
-                    let closing = if c.closed { c.points.first() } else { None };
-                    c.points.iter().chain(closing).copied().collect()
-                })
-                .collect(),
-        )
+    let features: Vec<Feature<'_>> = geometries.iter().flat_map(Geometry::features).collect();
+    let mut polygons = Vec::new();
+    let mut lines = Vec::new();
+    let mut points = Vec::new();
+    for feature in &features {
+        match feature.shape {
+            Shape::Polygons(ps) => {
+                polygons.extend(ps.iter().map(|p| (p, feature.properties.as_ref())));
+            }
+            Shape::Line(c) => lines.push((c, feature.properties.as_ref())),
+            Shape::Points(ps) => points.extend(ps.iter().map(|p| (p, feature.properties.as_ref()))),
+        }
+    }
+    let shown = path.display();
+    let (shapes, attributes) = if !polygons.is_empty() {
+        if !lines.is_empty() || !points.is_empty() {
+            progress::warn(&format!(
+                "{shown}: a shapefile holds one kind of shape: its {} are written, not the {} and {} (write .geojson or .wkt for them)",
+                plural(polygons.len(), "polygon", "polygons"),
+                plural(lines.len(), "curve", "curves"),
+                plural(points.len(), "point", "points"),
+            ));
+        }
+        let (shapes, attributes): (Vec<_>, Vec<_>) = polygons
+            .into_iter()
+            .map(|(p, a)| (p.clone(), a.clone()))
+            .unzip();
+        (Shapes::Polygons(shapes), attributes)
+    } else if !lines.is_empty() {
+        if !points.is_empty() {
+            progress::warn(&format!(
+                "{shown}: a shapefile holds one kind of shape: its {} are written, not the {} (write .geojson or .wkt for them)",
+                plural(lines.len(), "curve", "curves"),
+                plural(points.len(), "point", "points"),
+            ));
+        }
+        let (shapes, attributes): (Vec<_>, Vec<_>) = lines
+            .into_iter()
+            .map(|(c, a)| {
+                let closing = if c.closed { c.points.first() } else { None };
+                (c.points.iter().chain(closing).copied().collect(), a.clone())
+            })
+            .unzip();
+        (Shapes::Lines(shapes), attributes)
     } else {
-        Shapes::Points(geometry.points.clone())
+        let (shapes, attributes): (Vec<_>, Vec<_>) =
+            points.into_iter().map(|(p, a)| (*p, a.clone())).unzip();
+        (Shapes::Points(shapes), attributes)
     };
-    for (temporary, part) in shapefile_write::write_temporary(path, &shapes, None)? {
+    let crs = geometries.iter().find_map(|g| g.crs.as_ref());
+    let prj = crs.and_then(Crs::to_wkt1);
+    if let (Some(crs), None) = (crs, &prj) {
+        progress::warn(&format!(
+            "{shown}: no .prj written: the WKT of {crs} is not known without a CRS database (add the .prj yourself)"
+        ));
+    }
+    let parts = shapefile_write::write_temporary(path, &shapes, &attributes, prj.as_deref())?;
+    for (temporary, part) in parts {
         staged.adopt(temporary, part);
     }
     Ok(())
@@ -249,12 +385,15 @@ pub struct Delivery<'a> {
     pub points: &'a [Point],
     /// The picture (empty when no picture is asked for).
     pub picture: &'a Scene,
-    /// Polygons and curves for GeoJSON and WKT, when the command has them.
-    pub geometry: Option<&'a Geometry>,
+    /// Polygons and curves for the GIS formats, one per result (none when the command
+    /// has none).
+    pub geometries: &'a [Geometry],
 }
 
-/// Writes every target (all or none of them), then the JSON to standard output (`--json`) or the summary line
-/// (given when nothing else is asked for and `--quiet` is off).
+/// Writes every file target (all or none of them), then to standard output the `-o -`
+/// target, or the JSON (`--json`), or the summary line (given when nothing else is asked
+/// for and `--quiet` is off). The standard output target is made before any file is
+/// renamed into place, so that a failure leaves no file.
 pub fn deliver(
     targets: &[Target],
     result: &Delivery<'_>,
@@ -262,22 +401,24 @@ pub fn deliver(
     summary: Option<String>,
 ) -> Result<(), CliError> {
     let mut staged = Staged::default();
+    let mut stream = None;
     for target in targets {
-        write_target(
-            &mut staged,
-            target,
-            result.out,
-            result.points,
-            result.picture,
-            result.geometry,
-            args.width,
-            args.height,
-        )?;
+        if target.is_stdout() {
+            stream = Some(content(target, result, args)?);
+        } else {
+            write_target(&mut staged, target, result, args)?;
+        }
     }
     staged.commit()?;
     let stdout = std::io::stdout();
     let mut stdout = std::io::BufWriter::new(stdout.lock());
-    if args.json {
+    if let Some(content) = stream {
+        match content {
+            Content::Bytes(bytes) => stdout.write_all(&bytes),
+            Content::Json => result.out.write(&mut stdout),
+        }
+        .map_err(CliError::stdout)?;
+    } else if args.json {
         result.out.write(&mut stdout).map_err(CliError::stdout)?;
     } else if let Some(line) = summary {
         writeln!(stdout, "{line}").map_err(CliError::stdout)?;
@@ -291,13 +432,20 @@ mod tests {
 
     #[test]
     fn output_extensions() {
-        let ok = targets(&["a.JSON".into(), "b.png".into(), "c.svg".into()]).unwrap();
+        let ok = targets(
+            &["a.JSON".into(), "b.png".into(), "c.svg".into()],
+            None,
+            false,
+        )
+        .unwrap();
         assert_eq!(ok.len(), 3);
-        assert!(matches!(
-            targets(&["a.csv".into(), "b.obj".into()]).unwrap()[..],
-            [Target::Csv(_), Target::Obj(_)]
-        ));
-        let gis = targets(&["a.geojson".into(), "b.WKT".into()]).unwrap();
+        let formats: Vec<Format> = targets(&["a.csv".into(), "b.obj".into()], None, false)
+            .unwrap()
+            .iter()
+            .map(|t| t.format)
+            .collect();
+        assert_eq!(formats, [Format::Csv, Format::Obj]);
+        let gis = targets(&["a.geojson".into(), "b.WKT".into()], None, false).unwrap();
         assert!(gis.iter().all(Target::is_geometry));
         let err = check_geometry_targets("delaunay", &gis, false).unwrap_err();
         assert!(
@@ -305,7 +453,9 @@ mod tests {
             "{err}"
         );
         assert!(check_geometry_targets("hull", &gis, true).is_ok());
-        let err = targets(&["a.bmp".into()]).unwrap_err().to_string();
+        let err = targets(&["a.bmp".into()], None, false)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains(".json, .png, .svg"), "{err}");
     }
 }

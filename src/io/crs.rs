@@ -110,6 +110,127 @@ impl Crs {
     }
 }
 
+/// An ESRI-style geographic CRS: name, datum, spheroid, semi-major axis, inverse flattening.
+struct Datum {
+    gcs: &'static str,
+    datum: &'static str,
+    spheroid: &'static str,
+    inverse_flattening: &'static str,
+}
+
+const WGS84: Datum = Datum {
+    gcs: "GCS_WGS_1984",
+    datum: "D_WGS_1984",
+    spheroid: "WGS_1984",
+    inverse_flattening: "298.257223563",
+};
+const ETRS89: Datum = Datum {
+    gcs: "GCS_ETRS_1989",
+    datum: "D_ETRS_1989",
+    spheroid: "GRS_1980",
+    inverse_flattening: "298.257222101",
+};
+const NAD83: Datum = Datum {
+    gcs: "GCS_North_American_1983",
+    datum: "D_North_American_1983",
+    spheroid: "GRS_1980",
+    inverse_flattening: "298.257222101",
+};
+
+impl Datum {
+    fn geogcs(&self) -> String {
+        format!(
+            "GEOGCS[\"{}\",DATUM[\"{}\",SPHEROID[\"{}\",6378137.0,{}]],PRIMEM[\"Greenwich\",0.0],UNIT[\"Degree\",0.0174532925199433]]",
+            self.gcs, self.datum, self.spheroid, self.inverse_flattening
+        )
+    }
+
+    /// A transverse Mercator PROJCS on this datum (metres, scale 0.9996, false easting
+    /// 500 km, latitude of origin 0).
+    fn transverse_mercator(
+        &self,
+        name: &str,
+        central_meridian: i32,
+        false_northing: u32,
+    ) -> String {
+        format!(
+            "PROJCS[\"{name}\",{},PROJECTION[\"Transverse_Mercator\"],PARAMETER[\"False_Easting\",500000.0],PARAMETER[\"False_Northing\",{false_northing}.0],PARAMETER[\"Central_Meridian\",{central_meridian}.0],PARAMETER[\"Scale_Factor\",0.9996],PARAMETER[\"Latitude_Of_Origin\",0.0],UNIT[\"Meter\",1.0]]",
+            self.geogcs()
+        )
+    }
+}
+
+/// The central meridian of UTM zone `zone` (1–60), in degrees.
+fn utm_meridian(zone: u32) -> i32 {
+    6 * zone as i32 - 183
+}
+
+impl Crs {
+    /// The WKT 1 text of a `.prj` (ESRI's dialect, which GDAL and QGIS read too): a WKT
+    /// definition as it is; for EPSG codes, the ones written without a CRS database:
+    /// 4326 (WGS 84), 4258 (ETRS89), 4269 (NAD83), 3857 (Web Mercator), the UTM zones on
+    /// WGS 84 (32601–32660 north, 32701–32760 south), on ETRS89 (25828–25838) and on NAD83
+    /// (26901–26923), and 3067 (ETRS-TM35FIN). `None` for other codes.
+    ///
+    /// ```
+    /// use outliner::io::crs::Crs;
+    /// let utm = Crs::Epsg(32633).to_wkt1().unwrap();
+    /// assert!(utm.starts_with("PROJCS[\"WGS_1984_UTM_Zone_33N\""));
+    /// assert!(utm.contains("PARAMETER[\"Central_Meridian\",15.0]"));
+    /// assert_eq!(Crs::Epsg(2056).to_wkt1(), None);
+    /// assert_eq!(Crs::Wkt("PROJCS[\"x\"]".into()).to_wkt1().as_deref(), Some("PROJCS[\"x\"]"));
+    /// ```
+    pub fn to_wkt1(&self) -> Option<String> {
+        let code = match self {
+            Crs::Wkt(text) => return Some(text.clone()),
+            Crs::Epsg(code) => *code,
+        };
+        Some(match code {
+            4326 => WGS84.geogcs(),
+            4258 => ETRS89.geogcs(),
+            4269 => NAD83.geogcs(),
+            3857 => format!(
+                "PROJCS[\"WGS_1984_Web_Mercator_Auxiliary_Sphere\",{},PROJECTION[\"Mercator_Auxiliary_Sphere\"],PARAMETER[\"False_Easting\",0.0],PARAMETER[\"False_Northing\",0.0],PARAMETER[\"Central_Meridian\",0.0],PARAMETER[\"Standard_Parallel_1\",0.0],PARAMETER[\"Auxiliary_Sphere_Type\",0.0],UNIT[\"Meter\",1.0]]",
+                WGS84.geogcs()
+            ),
+            3067 => ETRS89.transverse_mercator("ETRS_1989_TM35FIN", 27, 0),
+            32601..=32660 => {
+                let zone = code - 32600;
+                WGS84.transverse_mercator(
+                    &format!("WGS_1984_UTM_Zone_{zone}N"),
+                    utm_meridian(zone),
+                    0,
+                )
+            }
+            32701..=32760 => {
+                let zone = code - 32700;
+                WGS84.transverse_mercator(
+                    &format!("WGS_1984_UTM_Zone_{zone}S"),
+                    utm_meridian(zone),
+                    10_000_000,
+                )
+            }
+            25828..=25838 => {
+                let zone = code - 25800;
+                ETRS89.transverse_mercator(
+                    &format!("ETRS_1989_UTM_Zone_{zone}N"),
+                    utm_meridian(zone),
+                    0,
+                )
+            }
+            26901..=26923 => {
+                let zone = code - 26900;
+                NAD83.transverse_mercator(
+                    &format!("NAD_1983_UTM_Zone_{zone}N"),
+                    utm_meridian(zone),
+                    0,
+                )
+            }
+            _ => return None,
+        })
+    }
+}
+
 impl fmt::Display for Crs {
     /// `EPSG:3067`, or the WKT text.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -136,6 +257,31 @@ mod tests {
             Crs::from_name("PROJCS[\"x\"]"),
             Some(Crs::Wkt(ref t)) if t == "PROJCS[\"x\"]"
         ));
+    }
+
+    #[test]
+    fn prj_texts() {
+        let south = Crs::Epsg(32760).to_wkt1().unwrap();
+        assert!(south.contains("WGS_1984_UTM_Zone_60S"), "{south}");
+        assert!(south.contains("PARAMETER[\"Central_Meridian\",177.0]"));
+        assert!(south.contains("PARAMETER[\"False_Northing\",10000000.0]"));
+        let one = Crs::Epsg(32601).to_wkt1().unwrap();
+        assert!(one.contains("PARAMETER[\"Central_Meridian\",-177.0]"));
+        assert!(
+            Crs::Epsg(4326)
+                .to_wkt1()
+                .unwrap()
+                .starts_with("GEOGCS[\"GCS_WGS_1984\"")
+        );
+        let fin = Crs::Epsg(3067).to_wkt1().unwrap();
+        assert!(fin.contains("GRS_1980") && fin.contains("Central_Meridian\",27.0"));
+        for code in [32600, 32661, 32700, 32761, 25827, 25839, 26900, 26924, 3006] {
+            assert_eq!(Crs::Epsg(code).to_wkt1(), None, "{code}");
+        }
+        for text in [WGS84.geogcs(), Crs::Epsg(3857).to_wkt1().unwrap(), fin] {
+            let opens = text.matches('[').count();
+            assert_eq!(opens, text.matches(']').count(), "{text}");
+        }
     }
 
     #[test]

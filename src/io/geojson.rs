@@ -15,6 +15,26 @@ pub struct CoordinateCurve {
     pub points: Vec<Point>,
 }
 
+/// The shape of one feature, borrowed from the result.
+#[derive(Debug, Clone, Copy)]
+pub enum Shape<'a> {
+    /// Polygons: a Polygon for one, a MultiPolygon for several (or none).
+    Polygons(&'a [Polygon]),
+    /// A curve as a LineString (a closed one repeats its first position at the end).
+    Line(&'a CoordinateCurve),
+    /// Loose points as a MultiPoint.
+    Points(&'a [Point]),
+}
+
+/// One feature: its shape and its properties.
+#[derive(Debug, Clone)]
+pub struct Feature<'a> {
+    /// The shape.
+    pub shape: Shape<'a>,
+    /// The properties.
+    pub properties: Cow<'a, Map<String, Value>>,
+}
+
 /// A geometry's coordinates, serialized straight from the borrowed vertices (no
 /// `serde_json::Value` tree: a mask's outline has hundreds of thousands of them).
 enum Coordinates<'a> {
@@ -24,8 +44,10 @@ enum Coordinates<'a> {
     MultiPolygon(&'a [Polygon]),
     /// A closed curve as a Polygon's one ring.
     Ring(&'a [Point]),
-    /// An open curve.
+    /// An open curve, or loose points.
     Line(&'a [Point]),
+    /// A closed curve as a LineString.
+    ClosedLine(&'a [Point]),
 }
 
 /// A GeoJSON ring: the first position repeated at the end.
@@ -53,6 +75,7 @@ impl Serialize for Coordinates<'_> {
             Coordinates::MultiPolygon(polygons) => s.collect_seq(polygons.iter().map(Rings)),
             Coordinates::Ring(points) => s.collect_seq([Ring(points)]),
             Coordinates::Line(points) => s.collect_seq(points),
+            Coordinates::ClosedLine(points) => Ring(points).serialize(s),
         }
     }
 }
@@ -66,39 +89,96 @@ struct Geometry<'a> {
 }
 
 #[derive(Serialize)]
-struct Feature<'a> {
+struct Written<'a> {
     geometry: Geometry<'a>,
     properties: Cow<'a, Map<String, Value>>,
     #[serde(rename = "type")]
     kind: &'static str,
 }
 
-fn feature<'a>(
+fn written<'a>(
     kind: &'static str,
     coordinates: Coordinates<'a>,
     properties: Cow<'a, Map<String, Value>>,
-) -> Feature<'a> {
-    Feature {
+) -> Written<'a> {
+    Written {
         geometry: Geometry { coordinates, kind },
         properties,
         kind: "Feature",
     }
 }
 
+impl<'a> Feature<'a> {
+    fn written(&self) -> Written<'_> {
+        let (kind, coordinates) = match self.shape {
+            Shape::Polygons([one]) => ("Polygon", Coordinates::Polygon(one)),
+            Shape::Polygons(many) => ("MultiPolygon", Coordinates::MultiPolygon(many)),
+            Shape::Line(c) if c.closed => ("LineString", Coordinates::ClosedLine(&c.points)),
+            Shape::Line(c) => ("LineString", Coordinates::Line(&c.points)),
+            Shape::Points(points) => ("MultiPoint", Coordinates::Line(points)),
+        };
+        written(kind, coordinates, Cow::Borrowed(self.properties.as_ref()))
+    }
+}
+
+/// The legacy `crs` member: `{"type": "name", "properties": {"name": …}}`.
 #[derive(Serialize)]
-struct Collection<'a> {
-    features: Vec<Feature<'a>>,
+struct NamedCrs {
+    properties: CrsName,
     #[serde(rename = "type")]
     kind: &'static str,
 }
 
-fn collection(features: Vec<Feature<'_>>) -> String {
+#[derive(Serialize)]
+struct CrsName {
+    name: String,
+}
+
+#[derive(Serialize)]
+struct Collection<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    crs: Option<NamedCrs>,
+    features: Vec<Written<'a>>,
+    #[serde(rename = "type")]
+    kind: &'static str,
+}
+
+fn collection(features: Vec<Written<'_>>, epsg: Option<u32>) -> String {
     let collection = Collection {
+        crs: epsg.map(|code| NamedCrs {
+            properties: CrsName {
+                name: format!("urn:ogc:def:crs:EPSG::{code}"),
+            },
+            kind: "name",
+        }),
         features,
         kind: "FeatureCollection",
     };
     // Strings for keys and finite-or-null numbers: serializing into a string cannot fail.
     serde_json::to_string(&collection).unwrap_or_default()
+}
+
+/// A FeatureCollection of `features`, with the legacy `crs` member naming `epsg` when
+/// given (for a projected CRS: RFC 7946's longitude/latitude needs none). Coordinates are
+/// written in the shortest form that reads back to the same `f64`, straight from the
+/// borrowed vertices.
+///
+/// # Example
+/// ```
+/// use outliner::io::geojson::{CoordinateCurve, Feature, Shape, feature_collection};
+/// use std::borrow::Cow;
+/// let arc = CoordinateCurve { closed: false, points: vec![[0.0, 0.0], [1.0, 0.5]] };
+/// let properties = serde_json::Map::new();
+/// let line = Feature { shape: Shape::Line(&arc), properties: Cow::Borrowed(&properties) };
+/// let points = Feature { shape: Shape::Points(&[[2.0, 2.0]]), properties: Cow::Borrowed(&properties) };
+/// let text = feature_collection(&[line, points], Some(3067));
+/// let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+/// assert_eq!(value["features"][0]["geometry"]["type"], "LineString");
+/// assert_eq!(value["features"][1]["geometry"]["coordinates"][0], serde_json::json!([2.0, 2.0]));
+/// assert_eq!(value["crs"]["properties"]["name"], "urn:ogc:def:crs:EPSG::3067");
+/// ```
+pub fn feature_collection(features: &[Feature<'_>], epsg: Option<u32>) -> String {
+    collection(features.iter().map(Feature::written).collect(), epsg)
 }
 
 /// A FeatureCollection with one feature: a Polygon for one polygon, a MultiPolygon for
@@ -124,7 +204,10 @@ pub fn polygons(polygons: &[Polygon], properties: &Map<String, Value>) -> String
         [one] => ("Polygon", Coordinates::Polygon(one)),
         many => ("MultiPolygon", Coordinates::MultiPolygon(many)),
     };
-    collection(vec![feature(kind, coordinates, Cow::Borrowed(properties))])
+    collection(
+        vec![written(kind, coordinates, Cow::Borrowed(properties))],
+        None,
+    )
 }
 
 /// A FeatureCollection with one feature per curve: a LineString for an open curve, a
@@ -145,13 +228,13 @@ pub fn curves(curves: &[CoordinateCurve], properties: &Map<String, Value>) -> St
             let mut properties = properties.clone();
             properties.insert("curve".into(), k.into());
             if c.closed {
-                feature(
+                written(
                     "Polygon",
                     Coordinates::Ring(&c.points),
                     Cow::Owned(properties),
                 )
             } else {
-                feature(
+                written(
                     "LineString",
                     Coordinates::Line(&c.points),
                     Cow::Owned(properties),
@@ -159,5 +242,5 @@ pub fn curves(curves: &[CoordinateCurve], properties: &Map<String, Value>) -> St
             }
         })
         .collect();
-    collection(features)
+    collection(features, None)
 }

@@ -1,6 +1,6 @@
 //! ESRI shapefile output (through the `shapefile` crate; feature `gis`): polygons with
-//! holes, curves as polylines, or points, in `.shp`, `.shx` and `.dbf` (one `id` per
-//! shape), and the CRS's WKT in a `.prj`.
+//! holes, curves as polylines, or points, in `.shp`, `.shx` and `.dbf` (an `id` per
+//! shape and the shape's attributes), and the CRS's WKT in a `.prj`.
 //!
 //! Rings are written as the shapefile format wants them: closed, the exterior clockwise
 //! and holes counter-clockwise (the reverse of OGC's order, which readers turn back). The
@@ -22,6 +22,7 @@
 //! ```
 
 use crate::geometry::{Point, Polygon};
+use serde_json::{Map, Value};
 use shapefile::dbase::{self, FieldValue, TableWriterBuilder};
 use shapefile::{PolygonRing, Polyline};
 use std::path::{Path, PathBuf};
@@ -71,7 +72,7 @@ const PARTS: [&str; 4] = ["shp", "shx", "dbf", "prj"];
 /// # Errors
 /// A [`ShapefileWriteError`]; nothing is left at `path` then.
 pub fn write(path: &Path, shapes: &Shapes, prj: Option<&str>) -> Result<(), ShapefileWriteError> {
-    let parts = write_temporary(path, shapes, prj)?;
+    let parts = write_temporary(path, shapes, &[], prj)?;
     let mut result = Ok(());
     for (from, to) in &parts {
         if result.is_ok() {
@@ -92,12 +93,15 @@ pub fn write(path: &Path, shapes: &Shapes, prj: Option<&str>) -> Result<(), Shap
 
 /// Writes the shapefile's parts under temporary names beside `path` and returns each
 /// `(temporary, final path)`, for a caller that renames them together with other outputs.
+/// `attributes` holds each shape's attributes (or is empty): each key becomes a `.dbf`
+/// field ([`fields`]), a shape without it gets a null.
 ///
 /// # Errors
 /// A [`ShapefileWriteError`]; no temporary file is left then.
 pub fn write_temporary(
     path: &Path,
     shapes: &Shapes,
+    attributes: &[Map<String, Value>],
     prj: Option<&str>,
 ) -> Result<Vec<(PathBuf, PathBuf)>, ShapefileWriteError> {
     let shown = path.display().to_string();
@@ -108,7 +112,7 @@ pub fn write_temporary(
         return Err(ShapefileWriteError::Extension(shown));
     }
     let temporary = temporary_path(path);
-    if let Err(error) = write_parts(&temporary, shapes, prj) {
+    if let Err(error) = write_parts(&temporary, shapes, attributes, prj) {
         for ext in PARTS {
             let _ = std::fs::remove_file(temporary.with_extension(ext));
         }
@@ -130,9 +134,153 @@ fn temporary_path(path: &Path) -> PathBuf {
     path.with_file_name(format!(".{stem}.tmp-{}.shp", std::process::id()))
 }
 
+/// The type of a `.dbf` field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FieldKind {
+    /// Numbers, with this many decimals (0 for integers).
+    Numeric {
+        /// Decimals written.
+        decimals: u8,
+    },
+    /// True or false.
+    Logical,
+    /// Text of at most this many bytes (other JSON values as their JSON text).
+    Character {
+        /// The field's width in bytes (1 to 254).
+        width: u8,
+    },
+}
+
+/// A `.dbf` field: its name (at most 10 bytes, unique), the attribute key it holds, its type.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Field {
+    /// The name in the `.dbf`.
+    pub name: String,
+    /// The attribute key.
+    pub key: String,
+    /// The type.
+    pub kind: FieldKind,
+}
+
+/// The width of a numeric field (GDAL's for reals).
+const NUMERIC_WIDTH: u8 = 24;
+
+/// The `.dbf` fields of `attributes`, after the `id` field every shapefile we write has:
+/// one per key, in the order first seen; named by the key cut to 10 bytes (made unique
+/// by a number at the end); numeric when every value is a number (with as many decimals,
+/// up to 15, as the largest value leaves room for in 24 characters; none when all are
+/// integers), logical when every value is a boolean, else text (nulls are left empty).
+///
+/// ```
+/// use outliner::io::shapefile_write::{FieldKind, fields};
+/// let a = serde_json::json!({"point": 3, "method": "voronoi", "area": 2.5});
+/// let f = fields(&[a.as_object().unwrap().clone()]);
+/// assert_eq!(f[0].kind, FieldKind::Numeric { decimals: 0 });
+/// assert_eq!(f[1].kind, FieldKind::Character { width: 7 });
+/// assert_eq!(f[2].kind, FieldKind::Numeric { decimals: 15 });
+/// ```
+pub fn fields(attributes: &[Map<String, Value>]) -> Vec<Field> {
+    let mut keys: Vec<&String> = Vec::new();
+    for map in attributes {
+        for key in map.keys() {
+            if !keys.contains(&key) {
+                keys.push(key);
+            }
+        }
+    }
+    let mut names = vec!["id".to_owned()];
+    keys.into_iter()
+        .map(|key| {
+            let values: Vec<&Value> = attributes
+                .iter()
+                .filter_map(|m| m.get(key))
+                .filter(|v| !v.is_null())
+                .collect();
+            let kind = if values.iter().all(|v| v.is_number()) {
+                let integers = values.iter().all(|v| v.is_i64() || v.is_u64());
+                let largest = values
+                    .iter()
+                    .filter_map(|v| v.as_f64())
+                    .fold(0.0f64, |m, v| m.max(v.abs()));
+                let digits = if largest >= 1.0 {
+                    largest.log10().floor() as u8 + 1
+                } else {
+                    1
+                };
+                let room = NUMERIC_WIDTH.saturating_sub(digits.min(NUMERIC_WIDTH) + 2);
+                FieldKind::Numeric {
+                    decimals: if integers { 0 } else { room.min(15) },
+                }
+            } else if values.iter().all(|v| v.is_boolean()) {
+                FieldKind::Logical
+            } else {
+                let longest = values.iter().map(|v| text(v).len()).max().unwrap_or(1);
+                FieldKind::Character {
+                    width: longest.clamp(1, 254) as u8,
+                }
+            };
+            let name = unique_name(key, &names);
+            names.push(name.clone());
+            Field {
+                name,
+                key: key.clone(),
+                kind,
+            }
+        })
+        .collect()
+}
+
+/// `key` cut to 10 bytes at a character boundary, with a number at its end if `taken`
+/// has it.
+fn unique_name(key: &str, taken: &[String]) -> String {
+    let cut = |s: &str, max: usize| {
+        let mut end = s.len().min(max);
+        while !s.is_char_boundary(end) {
+            end -= 1;
+        }
+        s[..end].to_owned()
+    };
+    let base = cut(if key.is_empty() { "field" } else { key }, 10);
+    let mut name = base.clone();
+    let mut k = 1;
+    while taken.iter().any(|t| t.eq_ignore_ascii_case(&name)) {
+        let suffix = k.to_string();
+        name = format!("{}{suffix}", cut(&base, 10 - suffix.len()));
+        k += 1;
+    }
+    name
+}
+
+/// A value as `.dbf` text: a string as it is, anything else as its JSON.
+fn text(value: &Value) -> String {
+    match value {
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
+}
+
+/// `value` in `field`'s type, text cut to the field's width at a character boundary.
+fn field_value(field: &Field, value: Option<&Value>) -> FieldValue {
+    let value = value.filter(|v| !v.is_null());
+    match field.kind {
+        FieldKind::Numeric { .. } => FieldValue::Numeric(value.and_then(Value::as_f64)),
+        FieldKind::Logical => FieldValue::Logical(value.and_then(Value::as_bool)),
+        FieldKind::Character { width } => FieldValue::Character(value.map(|v| {
+            let mut s = text(v);
+            let mut end = s.len().min(usize::from(width));
+            while !s.is_char_boundary(end) {
+                end -= 1;
+            }
+            s.truncate(end);
+            s
+        })),
+    }
+}
+
 fn write_parts(
     temporary: &Path,
     shapes: &Shapes,
+    attributes: &[Map<String, Value>],
     prj: Option<&str>,
 ) -> Result<(), ShapefileWriteError> {
     let shown = temporary.display().to_string();
@@ -140,16 +288,32 @@ fn write_parts(
         path: shown.clone(),
         error: Box::new(error),
     };
-    let id = "id".try_into().map_err(|_| {
+    let name_error = |_| {
         shape_error(shapefile::Error::IoError(std::io::Error::other(
             "bad field name",
         )))
-    })?;
-    let table = TableWriterBuilder::new().add_numeric_field(id, 10, 0);
+    };
+    let fields = fields(attributes);
+    let mut table =
+        TableWriterBuilder::new().add_numeric_field("id".try_into().map_err(name_error)?, 10, 0);
+    for field in &fields {
+        let name = field.name.as_str().try_into().map_err(name_error)?;
+        table = match field.kind {
+            FieldKind::Numeric { decimals } => {
+                table.add_numeric_field(name, NUMERIC_WIDTH, decimals)
+            }
+            FieldKind::Logical => table.add_logical_field(name),
+            FieldKind::Character { width } => table.add_character_field(name, width),
+        };
+    }
     let mut writer = shapefile::Writer::from_path(temporary, table).map_err(shape_error)?;
     let record = |k: usize| {
         let mut r = dbase::Record::default();
         r.insert("id".into(), FieldValue::Numeric(Some(k as f64)));
+        for field in &fields {
+            let value = attributes.get(k).and_then(|m| m.get(&field.key));
+            r.insert(field.name.clone(), field_value(field, value));
+        }
         r
     };
     let point = |p: &Point| shapefile::Point { x: p[0], y: p[1] };

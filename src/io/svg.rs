@@ -22,8 +22,24 @@ use crate::geometry::Polygon;
 use crate::render::{Color, Fit, Scene, Shapes, Style};
 use std::fmt::Write;
 
-/// The SVG document for `scene` on a `width` × `height` canvas.
+/// The SVG document for `scene` on a `width` × `height` canvas, pixel coordinates with
+/// two decimals.
 pub fn to_string(scene: &Scene, width: u32, height: u32) -> String {
+    to_string_with_precision(scene, width, height, 2)
+}
+
+/// The SVG document for `scene` on a `width` × `height` canvas, pixel coordinates with at
+/// most `digits` decimals (trailing zeros dropped).
+///
+/// ```
+/// use outliner::render::Scene;
+/// let mut scene = Scene::new();
+/// scene.add_points(&[[0.0, 0.0], [1.0, 3.0], [7.0, 2.0]]);
+/// let text = outliner::io::svg::to_string_with_precision(&scene, 333, 333, 0);
+/// let cx = text.split("cx=\"").nth(1).unwrap().split('"').next().unwrap();
+/// assert!(!cx.contains('.'));
+/// ```
+pub fn to_string_with_precision(scene: &Scene, width: u32, height: u32, digits: usize) -> String {
     let fit = scene.fit(width, height);
     let mut out = String::new();
     let _ = writeln!(
@@ -44,7 +60,7 @@ pub fn to_string(scene: &Scene, width: u32, height: u32) -> String {
                 out.push_str("<g");
                 write_style(&mut out, &layer.shapes, &layer.style.with_stroke(None, 0.0));
                 out.push_str(">\n");
-                write_shapes(&mut out, &fit, &layer.shapes, &layer.style);
+                write_shapes(&mut out, &fit, &layer.shapes, &layer.style, digits);
                 out.push_str("</g>\n");
                 if layer.style.stroke.is_some() && layer.style.stroke_width > 0.0 {
                     out.push_str("<g");
@@ -52,7 +68,7 @@ pub fn to_string(scene: &Scene, width: u32, height: u32) -> String {
                     out.push_str(">\n");
                     for polygon in polygons {
                         out.push_str(r#"<path d=""#);
-                        polygon_data(&mut out, &fit, polygon);
+                        polygon_data(&mut out, &fit, polygon, digits);
                         out.push_str("\"/>\n");
                     }
                     out.push_str("</g>\n");
@@ -61,7 +77,7 @@ pub fn to_string(scene: &Scene, width: u32, height: u32) -> String {
             _ => {
                 write_style(&mut out, &layer.shapes, &layer.style);
                 out.push_str(">\n");
-                write_shapes(&mut out, &fit, &layer.shapes, &layer.style);
+                write_shapes(&mut out, &fit, &layer.shapes, &layer.style, digits);
             }
         }
         out.push_str("</g>\n");
@@ -137,15 +153,19 @@ fn write_style(out: &mut String, shapes: &Shapes, style: &Style) {
     }
 }
 
-/// A pixel coordinate with two decimals, far-away values clamped.
-fn num(v: f64) -> String {
+/// A pixel coordinate with at most `digits` decimals, far-away values clamped.
+fn num(v: f64, digits: usize) -> String {
     let v = if v.is_finite() {
         v.clamp(-1e7, 1e7)
     } else {
         0.0
     };
-    let s = format!("{v:.2}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
+    let s = format!("{v:.digits$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &s
+    };
     if s == "-0" {
         "0".to_owned()
     } else {
@@ -153,15 +173,15 @@ fn num(v: f64) -> String {
     }
 }
 
-fn path_data(out: &mut String, fit: &Fit, ring: &[[f64; 2]], closed: bool) {
+fn path_data(out: &mut String, fit: &Fit, ring: &[[f64; 2]], closed: bool, digits: usize) {
     for (k, &p) in ring.iter().enumerate() {
         let [x, y] = fit.map(p);
         let _ = write!(
             out,
             "{}{} {}",
             if k == 0 { 'M' } else { 'L' },
-            num(x),
-            num(y)
+            num(x, digits),
+            num(y, digits)
         );
     }
     if closed && !ring.is_empty() {
@@ -169,20 +189,25 @@ fn path_data(out: &mut String, fit: &Fit, ring: &[[f64; 2]], closed: bool) {
     }
 }
 
-fn polygon_data(out: &mut String, fit: &Fit, polygon: &Polygon) {
-    path_data(out, fit, &polygon.exterior, true);
+fn polygon_data(out: &mut String, fit: &Fit, polygon: &Polygon, digits: usize) {
+    path_data(out, fit, &polygon.exterior, true, digits);
     for hole in &polygon.holes {
-        path_data(out, fit, hole, true);
+        path_data(out, fit, hole, true, digits);
     }
 }
 
-fn write_shapes(out: &mut String, fit: &Fit, shapes: &Shapes, style: &Style) {
+fn write_shapes(out: &mut String, fit: &Fit, shapes: &Shapes, style: &Style, digits: usize) {
     match shapes {
         Shapes::Points(points) => {
-            let r = num(style.point_radius);
+            let r = num(style.point_radius, digits.max(1));
             for &p in points {
                 let [x, y] = fit.map(p);
-                let _ = writeln!(out, r#"<circle cx="{}" cy="{}" r="{r}"/>"#, num(x), num(y));
+                let _ = writeln!(
+                    out,
+                    r#"<circle cx="{}" cy="{}" r="{r}"/>"#,
+                    num(x, digits),
+                    num(y, digits)
+                );
             }
         }
         Shapes::Segments(segments) => {
@@ -190,7 +215,7 @@ fn write_shapes(out: &mut String, fit: &Fit, shapes: &Shapes, style: &Style) {
             for chunk in segments.chunks(512) {
                 out.push_str(r#"<path d=""#);
                 for &[a, b] in chunk {
-                    path_data(out, fit, &[a, b], false);
+                    path_data(out, fit, &[a, b], false, digits);
                 }
                 out.push_str("\"/>\n");
             }
@@ -198,14 +223,14 @@ fn write_shapes(out: &mut String, fit: &Fit, shapes: &Shapes, style: &Style) {
         Shapes::Polygons(polygons) => {
             for polygon in polygons {
                 out.push_str(r#"<path d=""#);
-                polygon_data(out, fit, polygon);
+                polygon_data(out, fit, polygon, digits);
                 out.push_str("\"/>\n");
             }
         }
         Shapes::Polylines(lines) => {
             for line in lines {
                 out.push_str(r#"<path d=""#);
-                path_data(out, fit, &line.points, line.closed);
+                path_data(out, fit, &line.points, line.closed, digits);
                 out.push_str("\"/>\n");
             }
         }
@@ -218,11 +243,14 @@ mod tests {
 
     #[test]
     fn numbers_are_short() {
-        assert_eq!(num(1.0), "1");
-        assert_eq!(num(1.5), "1.5");
-        assert_eq!(num(-0.001), "0");
-        assert_eq!(num(12.345), "12.35");
-        assert_eq!(num(f64::NAN), "0");
+        assert_eq!(num(1.0, 2), "1");
+        assert_eq!(num(1.5, 2), "1.5");
+        assert_eq!(num(-0.001, 2), "0");
+        assert_eq!(num(12.345, 2), "12.35");
+        assert_eq!(num(f64::NAN, 2), "0");
+        assert_eq!(num(12.345, 0), "12");
+        assert_eq!(num(120.0, 0), "120");
+        assert_eq!(num(12.3456, 3), "12.346");
     }
 
     #[test]

@@ -27,6 +27,41 @@ fn polygon_text(out: &mut String, polygon: &Polygon) {
     out.push(')');
 }
 
+/// `POLYGON (...)`, rings closed.
+///
+/// # Example
+/// ```
+/// use outliner::geometry::Polygon;
+/// let triangle = Polygon { exterior: vec![[0.0, 0.0], [1.0, 0.0], [0.0, 0.5]], holes: vec![] };
+/// assert_eq!(outliner::io::wkt::polygon(&triangle), "POLYGON ((0 0, 1 0, 0 0.5, 0 0))");
+/// ```
+pub fn polygon(polygon: &Polygon) -> String {
+    let mut out = String::from("POLYGON ");
+    polygon_text(&mut out, polygon);
+    out
+}
+
+/// `MULTIPOINT ((x y), ...)`, `MULTIPOINT EMPTY` for none.
+///
+/// # Example
+/// ```
+/// assert_eq!(outliner::io::wkt::points(&[[1.0, 2.0], [3.0, 4.5]]), "MULTIPOINT ((1 2), (3 4.5))");
+/// ```
+pub fn points(points: &[Point]) -> String {
+    if points.is_empty() {
+        return "MULTIPOINT EMPTY".into();
+    }
+    let mut out = String::from("MULTIPOINT (");
+    for (k, &p) in points.iter().enumerate() {
+        if k > 0 {
+            out.push_str(", ");
+        }
+        coordinates(&mut out, std::iter::once(p));
+    }
+    out.push(')');
+    out
+}
+
 /// `POLYGON (...)` for one polygon, `MULTIPOLYGON (...)` for several, `POLYGON EMPTY` for
 /// none; rings closed.
 ///
@@ -40,10 +75,7 @@ pub fn polygons(polygons: &[Polygon]) -> String {
     let mut out = String::new();
     match polygons {
         [] => out.push_str("POLYGON EMPTY"),
-        [one] => {
-            out.push_str("POLYGON ");
-            polygon_text(&mut out, one);
-        }
+        [one] => out = polygon(one),
         many => {
             out.push_str("MULTIPOLYGON (");
             for (k, p) in many.iter().enumerate() {
