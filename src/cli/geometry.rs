@@ -142,7 +142,8 @@ impl Geometry {
     }
 
     /// Every coordinate rounded to `digits` decimals ([`round_point`]), a vertex that
-    /// comes to repeat its predecessor dropped.
+    /// comes to repeat its predecessor dropped (in a ring, the last one repeating the
+    /// first too).
     pub fn rounded(mut self, digits: u32) -> Geometry {
         let round = |points: &mut Vec<Point>| {
             for p in points.iter_mut() {
@@ -150,12 +151,22 @@ impl Geometry {
             }
             points.dedup();
         };
+        let round_ring = |ring: &mut Vec<Point>| {
+            round(ring);
+            while ring.len() > 1 && ring.first() == ring.last() {
+                ring.pop();
+            }
+        };
         for polygon in &mut self.polygons {
-            round(&mut polygon.exterior);
-            polygon.holes.iter_mut().for_each(round);
+            round_ring(&mut polygon.exterior);
+            polygon.holes.iter_mut().for_each(round_ring);
         }
         for curve in &mut self.curves {
-            round(&mut curve.points);
+            if curve.closed {
+                round_ring(&mut curve.points);
+            } else {
+                round(&mut curve.points);
+            }
         }
         for p in &mut self.points {
             *p = round_point(*p, digits);
