@@ -307,19 +307,16 @@ fn usage_errors_are_explained() {
 }
 
 #[test]
-fn gis_outputs_need_polygons_or_curves() {
+fn gis_outputs_of_the_triangulation_commands() {
     let dir = scratch("gis");
     let input = fixture("ref_uniform200");
+    // Triangles and Voronoi cells are polygons too (checked in tests/gis_output.rs).
     for command in ["delaunay", "voronoi"] {
         let file = dir.join(format!("{command}.geojson"));
         let out = run(&[command, &input, "-o", file.to_str().unwrap()]);
-        assert!(!out.status.success());
-        let err = stderr(&out);
-        assert!(
-            err.contains(&format!("{command} produces no polygons or curves")),
-            "{err}"
-        );
-        assert!(!file.exists());
+        assert!(out.status.success(), "{}", stderr(&out));
+        let value: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        assert_eq!(value["features"][0]["geometry"]["type"], "Polygon");
     }
     // The hull is a polygon.
     let (geojson, wkt) = (dir.join("hull.geojson"), dir.join("hull.wkt"));

@@ -129,25 +129,40 @@ fn files_in_every_format() {
             .map(|f| f["geometry"]["type"].as_str().unwrap())
             .collect();
         kinds.sort_unstable();
+        // Closed curves are polygons (two apart: one MultiPolygon), open ones LineStrings.
         let want: &[&str] = if open {
             &["LineString", "Polygon"]
         } else {
-            &["Polygon", "Polygon"]
+            &["MultiPolygon"]
         };
         assert_eq!(kinds, want);
         assert_eq!(features[0]["properties"]["method"], command);
-        let polygon = features
+        let exteriors: Vec<&Vec<Value>> = features
             .iter()
-            .find(|f| {
-                f["geometry"]["type"] == "Polygon"
-                    && f["geometry"]["coordinates"][0].as_array().unwrap().len() > 13
+            .flat_map(|f| {
+                let c = &f["geometry"]["coordinates"];
+                match f["geometry"]["type"].as_str().unwrap() {
+                    "Polygon" => vec![c[0].as_array().unwrap()],
+                    "MultiPolygon" => c
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .map(|p| p[0].as_array().unwrap())
+                        .collect(),
+                    _ => vec![],
+                }
             })
-            .unwrap();
-        let ring = polygon["geometry"]["coordinates"][0].as_array().unwrap();
+            .collect();
+        let ring = exteriors.iter().find(|r| r.len() > 13).unwrap();
         assert_eq!(ring.len(), 49); // closed: the first position repeated
         assert_eq!(ring[0], ring[48]);
         let wkt = std::fs::read_to_string(&outputs[2]).unwrap();
-        assert!(wkt.starts_with("MULTILINESTRING (("), "{wkt}");
+        let start = if open {
+            "GEOMETRYCOLLECTION (POLYGON (("
+        } else {
+            "MULTIPOLYGON ((("
+        };
+        assert!(wkt.starts_with(start), "{wkt}");
         let png = std::fs::read(&outputs[3]).unwrap();
         assert_eq!(&png[1..4], b"PNG");
         let svg = std::fs::read_to_string(&outputs[4]).unwrap();

@@ -24,11 +24,10 @@ use std::collections::HashMap;
 /// let island = vec![[4.0, 4.0], [5.0, 4.0], [4.5, 5.0]];
 /// let polygons = nest(&[atrium, island, outer]);
 /// assert_eq!(polygons.len(), 2);
-/// assert_eq!(polygons[0].exterior[0], [0.0, 0.0]);
-/// assert_eq!(polygons[0].exterior[1], [9.0, 0.0]); // turned counter-clockwise
-/// assert_eq!(polygons[0].holes.len(), 1);
-/// assert_eq!(polygons[0].holes[0][1], [3.0, 6.0]); // turned clockwise
-/// assert!(polygons[1].holes.is_empty()); // the island
+/// assert!(polygons[0].holes.is_empty()); // the island, in the atrium
+/// // The outer ring turned counter-clockwise, the atrium clockwise.
+/// assert_eq!(polygons[1].exterior, [[9.0, 0.0], [9.0, 9.0], [0.0, 9.0], [0.0, 0.0]]);
+/// assert_eq!(polygons[1].holes, [vec![[3.0, 6.0], [6.0, 6.0], [6.0, 3.0], [3.0, 3.0]]]);
 /// ```
 pub fn nest(rings: &[Vec<Point>]) -> Vec<Polygon> {
     let rings: Vec<Ring<'_>> = rings

@@ -185,6 +185,20 @@ impl Crs {
             Crs::Wkt(text) => return Some(text.clone()),
             Crs::Epsg(code) => *code,
         };
+        // UTM zone series: the code of zone 0, the datum, the name's prefix, the
+        // hemisphere, the false northing, the zones.
+        let utm = [
+            (32600, &WGS84, "WGS_1984", 'N', 0, 1..=60),
+            (32700, &WGS84, "WGS_1984", 'S', 10_000_000, 1..=60),
+            (25800, &ETRS89, "ETRS_1989", 'N', 0, 28..=38),
+            (26900, &NAD83, "NAD_1983", 'N', 0, 1..=23),
+        ];
+        for (base, datum, prefix, hemisphere, false_northing, zones) in utm {
+            if let Some(zone) = code.checked_sub(base).filter(|z| zones.contains(z)) {
+                let name = format!("{prefix}_UTM_Zone_{zone}{hemisphere}");
+                return Some(datum.transverse_mercator(&name, utm_meridian(zone), false_northing));
+            }
+        }
         Some(match code {
             4326 => WGS84.geogcs(),
             4258 => ETRS89.geogcs(),
@@ -194,38 +208,6 @@ impl Crs {
                 WGS84.geogcs()
             ),
             3067 => ETRS89.transverse_mercator("ETRS_1989_TM35FIN", 27, 0),
-            32601..=32660 => {
-                let zone = code - 32600;
-                WGS84.transverse_mercator(
-                    &format!("WGS_1984_UTM_Zone_{zone}N"),
-                    utm_meridian(zone),
-                    0,
-                )
-            }
-            32701..=32760 => {
-                let zone = code - 32700;
-                WGS84.transverse_mercator(
-                    &format!("WGS_1984_UTM_Zone_{zone}S"),
-                    utm_meridian(zone),
-                    10_000_000,
-                )
-            }
-            25828..=25838 => {
-                let zone = code - 25800;
-                ETRS89.transverse_mercator(
-                    &format!("ETRS_1989_UTM_Zone_{zone}N"),
-                    utm_meridian(zone),
-                    0,
-                )
-            }
-            26901..=26923 => {
-                let zone = code - 26900;
-                NAD83.transverse_mercator(
-                    &format!("NAD_1983_UTM_Zone_{zone}N"),
-                    utm_meridian(zone),
-                    0,
-                )
-            }
             _ => return None,
         })
     }

@@ -175,9 +175,10 @@ const NUMERIC_WIDTH: u8 = 24;
 /// use outliner::io::shapefile_write::{FieldKind, fields};
 /// let a = serde_json::json!({"point": 3, "method": "voronoi", "area": 2.5});
 /// let f = fields(&[a.as_object().unwrap().clone()]);
-/// assert_eq!(f[0].kind, FieldKind::Numeric { decimals: 0 });
-/// assert_eq!(f[1].kind, FieldKind::Character { width: 7 });
-/// assert_eq!(f[2].kind, FieldKind::Numeric { decimals: 15 });
+/// let kind = |key: &str| f.iter().find(|f| f.key == key).unwrap().kind;
+/// assert_eq!(kind("point"), FieldKind::Numeric { decimals: 0 });
+/// assert_eq!(kind("method"), FieldKind::Character { width: 7 });
+/// assert_eq!(kind("area"), FieldKind::Numeric { decimals: 15 });
 /// ```
 pub fn fields(attributes: &[Map<String, Value>]) -> Vec<Field> {
     let mut keys: Vec<&String> = Vec::new();
