@@ -203,13 +203,15 @@ pub fn to_geojson(results: &[Geometry]) -> String {
     geojson::feature_collection(&features, projected)
 }
 
-/// The WKT of every result, one a line.
+/// The WKT of the results: one result's as it is, several as one `GEOMETRYCOLLECTION`.
 pub fn to_wkt(results: &[Geometry]) -> String {
-    results
-        .iter()
-        .map(Geometry::to_wkt)
-        .collect::<Vec<_>>()
-        .join("\n")
+    match results {
+        [one] => one.to_wkt(),
+        many => {
+            let parts: Vec<String> = many.iter().map(Geometry::to_wkt).collect();
+            format!("GEOMETRYCOLLECTION ({})", parts.join(", "))
+        }
+    }
 }
 
 /// The JSON result with its coordinate fields (the Voronoi vertices, the denoised
