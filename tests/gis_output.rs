@@ -683,6 +683,13 @@ fn a_shapefile_gets_the_prj_of_a_known_crs() {
         }
         check_polygon(&shapefile_polygons(&shp)[0].0);
     }
+    // A planar input without a CRS written over it leaves no stale .prj.
+    let plain = write_points(&dir, "plain.txt", &points);
+    let stale = dir.join("out0.shp");
+    let kept = std::fs::read_to_string(stale.with_extension("prj")).unwrap();
+    std::fs::write(dir.join("copy.prj"), &kept).unwrap();
+    run_ok(&["hull", &plain, "-o", dir.join("copy.shp").to_str().unwrap()]);
+    assert!(!dir.join("copy.prj").exists());
     // A shapefile's own .prj is passed through as it is.
     let source = dir.join("out0.shp");
     let again = dir.join("again.shp");

@@ -88,6 +88,8 @@ fn folder_of(path: &Path) -> &Path {
 pub struct Staged {
     /// (temporary file, final path)
     files: Vec<(PathBuf, PathBuf)>,
+    /// Files removed once every file is in place (a stale part of a shapefile).
+    removals: Vec<PathBuf>,
 }
 
 /// Distinguishes the temporary files of one process.
@@ -130,7 +132,12 @@ impl Staged {
         self.files.push((temporary, path));
     }
 
-    /// Renames every file into place.
+    /// Removes `path`, if it exists, when the files are committed (and not otherwise).
+    pub fn remove_on_commit(&mut self, path: PathBuf) {
+        self.removals.push(path);
+    }
+
+    /// Renames every file into place, then removes the files marked for removal.
     pub fn commit(mut self) -> Result<(), CliError> {
         for (temp, path) in std::mem::take(&mut self.files) {
             if let Err(error) = std::fs::rename(&temp, &path) {
@@ -139,6 +146,17 @@ impl Staged {
                     path: path.display().to_string(),
                     error,
                 });
+            }
+        }
+        for path in std::mem::take(&mut self.removals) {
+            match std::fs::remove_file(&path) {
+                Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(CliError::Write {
+                        path: path.display().to_string(),
+                        error,
+                    });
+                }
+                _ => {}
             }
         }
         Ok(())

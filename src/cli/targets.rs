@@ -338,6 +338,10 @@ fn write_shapefile(
             "{shown}: no .prj written: the WKT of {crs} is not known without a CRS database (add the .prj yourself)"
         ));
     }
+    if prj.is_none() {
+        // A .prj left by an earlier shapefile at this path would describe the wrong data.
+        staged.remove_on_commit(path.with_extension("prj"));
+    }
     let parts = shapefile_write::write_temporary(path, &shapes, &attributes, prj.as_deref())?;
     for (temporary, part) in parts {
         staged.adopt(temporary, part);
