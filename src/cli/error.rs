@@ -117,6 +117,15 @@ pub enum CliError {
     /// `--simplify` was given a bad tolerance.
     #[error("--simplify: {0}")]
     Simplify(#[from] outliner::geometry::simplify::SimplifyError),
+    /// One group of a `--group-by` run failed.
+    #[error("group {group}: {error}")]
+    Group {
+        /// The group (`district=north`).
+        group: String,
+        /// What went wrong in it.
+        #[source]
+        error: Box<CliError>,
+    },
     /// Standard output could not be written.
     #[error("standard output: {0}")]
     Stdout(#[source] std::io::Error),

@@ -8,6 +8,7 @@ use outliner::geometry::Point;
 use outliner::geometry::geographic::{GeographicError, LocalProjection};
 use outliner::io::input::{InputFormat, InputPoints};
 use outliner::io::json::{Output, Projection};
+use outliner::render::{Scene, Shapes};
 use std::collections::HashMap;
 
 /// Whether the input's coordinates are taken as longitude/latitude: `--geographic` and
@@ -72,8 +73,30 @@ impl Projected {
     }
 
     /// The points as read.
-    pub fn original(&self) -> &[Point] {
-        &self.original
+    pub fn into_original(self) -> Vec<Point> {
+        self.original
+    }
+
+    /// A picture drawn in the local metres back in longitude/latitude (so that pictures
+    /// of groups, each projected on its own, line up).
+    pub fn scene_back(&self, mut scene: Scene) -> Scene {
+        let back = |points: &mut [Point]| points.iter_mut().for_each(|p| *p = self.back(*p));
+        for layer in &mut scene.layers {
+            match &mut layer.shapes {
+                Shapes::Points(points) => back(points),
+                Shapes::Segments(segments) => segments.iter_mut().for_each(|s| back(s)),
+                Shapes::Polygons(polygons) => {
+                    for polygon in polygons {
+                        back(&mut polygon.exterior);
+                        polygon.holes.iter_mut().for_each(|h| back(h));
+                    }
+                }
+                Shapes::Polylines(lines) => lines.iter_mut().for_each(|l| back(&mut l.points)),
+            }
+        }
+        // A view in metres means nothing in degrees: fit the drawing instead.
+        scene.view = None;
+        scene
     }
 
     /// A point of a result back in longitude/latitude: an input point's own coordinates,

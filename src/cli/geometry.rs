@@ -175,6 +175,41 @@ impl Geometry {
     }
 }
 
+/// The GeoJSON of several results (one per group) in one FeatureCollection: every
+/// result's features in order, each with its result's properties, and the legacy `crs`
+/// member of the first result's CRS.
+pub fn geojson_of(parts: &[Geometry]) -> String {
+    if let [one] = parts {
+        return one.to_geojson();
+    }
+    let mut features = Vec::new();
+    let mut crs = None;
+    for part in parts {
+        let mut value: serde_json::Value =
+            serde_json::from_str(&part.to_geojson()).unwrap_or_default();
+        if let Some(serde_json::Value::Array(list)) =
+            value.get_mut("features").map(serde_json::Value::take)
+        {
+            features.extend(list);
+        }
+        crs = crs.or_else(|| value.get_mut("crs").map(serde_json::Value::take));
+    }
+    let mut collection = serde_json::json!({"type": "FeatureCollection", "features": features});
+    if let Some(crs) = crs {
+        collection["crs"] = crs;
+    }
+    collection.to_string()
+}
+
+/// The WKT of several results (one per group): one line each, in order.
+pub fn wkt_of(parts: &[Geometry]) -> String {
+    parts
+        .iter()
+        .map(Geometry::to_wkt)
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 /// `p` with each coordinate rounded to `digits` decimals (the nearest double to the
 /// rounded decimal, so that it prints with at most `digits` decimals); coordinates too
 /// large for that are kept.

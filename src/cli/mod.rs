@@ -14,6 +14,7 @@ mod error;
 mod eval;
 mod geographic;
 mod geometry;
+mod groups;
 mod outline;
 mod pipeline;
 mod progress;
@@ -128,6 +129,13 @@ pub struct RunArgs {
     /// Round the coordinates written as .geojson, .wkt, .csv and .obj to DIGITS decimals.
     #[arg(long, value_name = "DIGITS", value_parser = clap::value_parser!(u32).range(0..=17), help_heading = "GIS output")]
     pub precision: Option<u32>,
+
+    /// One result per value of this attribute: a GeoJSON property, a CSV column, a
+    /// shapefile .dbf field, a FlatGeobuf property, or a LAS point's classification or
+    /// point_source_id. Groups run in parallel, come in the order of their values, and
+    /// each output feature carries its group's value (under FIELD) and its `points`.
+    #[arg(long, value_name = "FIELD", help_heading = "GIS output")]
+    pub group_by: Option<String>,
 
     /// Accept an input that gives no points (by default a run that read nothing fails).
     #[arg(long)]

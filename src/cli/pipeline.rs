@@ -12,16 +12,18 @@ use super::atomic::check_outputs;
 use super::error::CliError;
 use super::geographic::{Projected, is_geographic};
 use super::geometry::{Geometry, round_point};
+use super::groups::{one_record_properties, split};
 use super::progress;
 use super::read::{input_name, read_input};
-use super::report::format_ms;
+use super::report::{format_ms, plural};
 use super::targets::{Delivery, Target, check_geometry_targets, deliver, targets};
 use outliner::delaunay::{Triangulation, TriangulationError};
 use outliner::geometry::{Point, PointError};
 use outliner::io::input::InputPoints;
-use outliner::io::json::Output;
+use outliner::io::json::{Group as OutputGroup, Output};
 use outliner::io::raster::PixelMode;
 use outliner::render::Scene;
+use rayon::prelude::*;
 use std::cell::OnceCell;
 use std::path::Path;
 use std::time::Instant;
@@ -127,19 +129,25 @@ pub fn ms(clock: Instant) -> f64 {
 }
 
 /// Runs a method on the input of `args` and writes what `args` asks for: longitude/latitude
-/// input is projected to local metres for the solve step and its results projected back.
+/// input is projected to local metres for the solve step and its results projected back;
+/// with `--group-by`, the method runs once per group (in parallel) and the outputs hold
+/// every group's result.
 pub fn run(method: &dyn Method, args: &RunArgs, quiet: bool) -> Result<(), CliError> {
     let targets = targets(&args.output)?;
     check_geometry_targets(method.name(), &targets, method.has_geometry())?;
     let outputs: Vec<&Path> = targets.iter().map(Target::path).collect();
     check_outputs(&[args.input.as_path()], &outputs)?;
-    let (mut read, format) = read_input(args, method.image_pixels())?;
+    if let (Some(field), Some(shp)) = (
+        &args.group_by,
+        targets.iter().find(|t| matches!(t, Target::Shp(_))),
+    ) {
+        return Err(CliError::Usage(format!(
+            "{}: --group-by {field}: shapefiles do not carry the group values yet; write .geojson",
+            shp.path().display()
+        )));
+    }
+    let (read, format) = read_input(args, method.image_pixels())?;
     let input = input_name(args);
-    let projected = if is_geographic(args, format, &read) {
-        Some(Projected::new(&input, &mut read)?)
-    } else {
-        None
-    };
     let summarize = !args.json && targets.is_empty() && !quiet;
     let want = Want {
         output: args.json || summarize || targets.iter().any(Target::is_from_output),
@@ -147,48 +155,181 @@ pub fn run(method: &dyn Method, args: &RunArgs, quiet: bool) -> Result<(), CliEr
         picture: targets.iter().any(Target::is_picture),
         geometry: targets.iter().any(Target::is_geometry),
     };
-    let job = Job::new(&input, want, &read);
-    let mut solution = method.solve(&job)?;
-    let delaunay = job.triangulation_ms().map(|ms| ("delaunay", ms));
-    let mut out = solution.output;
-    let mut total = 0.0;
-    for &(step, ms) in delaunay.iter().chain(&solution.times) {
-        out = out.with_time(step, ms);
-        total += ms;
+    let step = Step {
+        method,
+        args,
+        input: &input,
+        geographic: is_geographic(args, format, &read),
+        want,
+    };
+    let Some(field) = &args.group_by else {
+        let part = step.solve(read, false)?;
+        let points = rounded(args, part.points);
+        let delivery = Delivery {
+            out: &part.out,
+            points: &points,
+            picture: &part.picture,
+            geometries: part.geometry.as_slice(),
+        };
+        return deliver(&targets, &delivery, args, summarize.then_some(part.summary));
+    };
+    let clock = Instant::now();
+    let groups = split(&read, field, &input)?;
+    let solved: Vec<Result<Part, CliError>> = groups
+        .par_iter()
+        .map(|group| {
+            let mut part = step.solve(read.subset(&group.positions), true)?;
+            part.out.to_positions(&group.positions);
+            if let Some(geometry) = &mut part.geometry {
+                geometry.properties.insert(field.clone(), group.key.clone());
+                geometry
+                    .properties
+                    .insert("points".into(), group.positions.len().into());
+            }
+            Ok(part)
+        })
+        .collect();
+    let wall = ms(clock);
+    let mut out = Output {
+        command: method.name().to_owned(),
+        group_by: Some(field.clone()),
+        ..Output::default()
+    };
+    out.input.points = read.points.len();
+    let (mut lines, mut geometries, mut picture) = (Vec::new(), Vec::new(), Scene::new());
+    let mut list = Vec::with_capacity(groups.len());
+    for (group, part) in groups.iter().zip(solved) {
+        let part = part.map_err(|error| CliError::Group {
+            group: group.name(field),
+            error: Box::new(error),
+        })?;
+        out.input.unique += part.out.input.unique;
+        out.input.duplicates.extend(&part.out.input.duplicates);
+        lines.push(format!("{}: {}", group.name(field), part.summary));
+        geometries.extend(part.geometry);
+        picture.layers.extend(part.picture.layers);
+        list.push(OutputGroup {
+            key: group.key.clone(),
+            points: group.positions.len(),
+            output: part.out,
+        });
     }
-    let mut summary = solution.summary;
-    if let Some(tolerance) = args.simplify {
-        // In the solve step's coordinates: metres for longitude/latitude input.
-        solution.geometry = solution
-            .geometry
-            .map(|g| g.simplified(tolerance))
-            .transpose()?;
-    }
-    if let Some(projected) = &projected {
-        out = projected.output_back(out);
-        solution.geometry = solution.geometry.map(|g| projected.geometry_back(g));
-        summary = format!("{summary}, {}", projected.summary());
-    } else if let Some(geometry) = &mut solution.geometry {
-        geometry.crs = read.crs.clone();
-    }
-    let mut points: &[Point] = projected.as_ref().map_or(&read.points, |p| p.original());
-    let rounded;
-    if let Some(digits) = args.precision {
-        solution.geometry = solution.geometry.map(|g| g.rounded(digits));
-        rounded = points
-            .iter()
-            .map(|&p| round_point(p, digits))
-            .collect::<Vec<_>>();
-        points = &rounded;
-    }
+    out.input.duplicates.sort_unstable();
+    out.groups = Some(list);
+    out = out.with_time("groups", wall);
+    lines.push(format!(
+        "{}: {} by {field}, {}, {}",
+        method.name(),
+        plural(groups.len(), "group", "groups"),
+        plural(read.points.len(), "point", "points"),
+        format_ms(wall)
+    ));
+    let points = rounded(args, read.points);
     let delivery = Delivery {
         out: &out,
-        points,
-        picture: &solution.picture,
-        geometry: solution.geometry.as_ref(),
+        points: &points,
+        picture: &picture,
+        geometries: &geometries,
     };
-    let summary = summarize.then(|| format!("{summary}, {}", format_ms(total)));
-    deliver(&targets, &delivery, args, summary)
+    deliver(
+        &targets,
+        &delivery,
+        args,
+        summarize.then(|| lines.join("\n")),
+    )
+}
+
+/// The points to write (CSV, OBJ), rounded to `--precision`.
+fn rounded(args: &RunArgs, points: Vec<Point>) -> Vec<Point> {
+    match args.precision {
+        Some(digits) => points.iter().map(|&p| round_point(p, digits)).collect(),
+        None => points,
+    }
+}
+
+/// The solve step with what surrounds it for one part of the input (all of it, or one
+/// group): projection and its way back, simplification, precision, and properties.
+struct Step<'a> {
+    method: &'a dyn Method,
+    args: &'a RunArgs,
+    input: &'a str,
+    geographic: bool,
+    want: Want,
+}
+
+/// One part's result, ready to be written: indices are into the part's points.
+struct Part {
+    /// The JSON result with its times.
+    out: Output,
+    /// The summary line with the total time.
+    summary: String,
+    /// The picture (in longitude/latitude for a group of longitude/latitude input, so that
+    /// the groups' pictures line up).
+    picture: Scene,
+    /// The polygons and curves, in the input's coordinates, with their properties.
+    geometry: Option<Geometry>,
+    /// The part's points in the input's coordinates.
+    points: Vec<Point>,
+}
+
+impl Step<'_> {
+    /// Projects (longitude/latitude), solves, and brings the results back; `group` says
+    /// whether `read` is one group of the input.
+    fn solve(&self, mut read: InputPoints, group: bool) -> Result<Part, CliError> {
+        let projected = if self.geographic {
+            Some(Projected::new(self.input, &mut read)?)
+        } else {
+            None
+        };
+        let job = Job::new(self.input, self.want, &read);
+        let solution = self.method.solve(&job)?;
+        let delaunay = job.triangulation_ms().map(|ms| ("delaunay", ms));
+        let mut out = solution.output;
+        let mut total = 0.0;
+        for &(step, ms) in delaunay.iter().chain(&solution.times) {
+            out = out.with_time(step, ms);
+            total += ms;
+        }
+        let mut summary = solution.summary;
+        let mut geometry = solution.geometry;
+        if let Some(tolerance) = self.args.simplify {
+            // In the solve step's coordinates: metres for longitude/latitude input.
+            geometry = geometry.map(|g| g.simplified(tolerance)).transpose()?;
+        }
+        let mut picture = solution.picture;
+        if let Some(projected) = &projected {
+            out = projected.output_back(out);
+            geometry = geometry.map(|g| projected.geometry_back(g));
+            summary = format!("{summary}, {}", projected.summary());
+            if group {
+                picture = projected.scene_back(picture);
+            }
+        } else if let Some(geometry) = &mut geometry {
+            geometry.crs = read.crs.clone();
+        }
+        if let Some(geometry) = &mut geometry {
+            // A result made from one input feature carries its properties; the method's
+            // own keys win.
+            if let Some(mut properties) = one_record_properties(&read) {
+                properties.append(&mut geometry.properties);
+                geometry.properties = properties;
+            }
+        }
+        if let Some(digits) = self.args.precision {
+            geometry = geometry.map(|g| g.rounded(digits));
+        }
+        let points = match projected {
+            Some(projected) => projected.into_original(),
+            None => read.points,
+        };
+        Ok(Part {
+            out,
+            summary: format!("{summary}, {}", format_ms(total)),
+            picture,
+            geometry,
+            points,
+        })
+    }
 }
 
 /// Triangulates read points, with its time in milliseconds.

@@ -141,7 +141,8 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
         columns: text::Columns {
             x: args.x.clone(),
             y: args.y.clone(),
-            keep: Vec::new(),
+            // A CSV column is read as an attribute only when it is grouped by.
+            keep: args.group_by.iter().cloned().collect(),
         },
     };
     let read = input::read_from(&bytes, &shown, file, format, &options)?;

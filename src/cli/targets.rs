@@ -4,7 +4,7 @@
 use super::RunArgs;
 use super::atomic::Staged;
 use super::error::CliError;
-use super::geometry::Geometry;
+use super::geometry::{Geometry, geojson_of, wkt_of};
 use super::progress;
 use outliner::geometry::Point;
 use outliner::io::json::Output;
@@ -116,8 +116,8 @@ pub fn targets(outputs: &[PathBuf]) -> Result<Vec<Target>, CliError> {
         .collect()
 }
 
-/// Writes one result file into `staged`; .geojson and .wkt come from `geometry`, and are
-/// refused when there is none.
+/// Writes one result file into `staged`; .geojson and .wkt come from `geometries` (one
+/// per result: per group with `--group-by`), and are refused when there are none.
 #[allow(clippy::too_many_arguments)]
 pub fn write_target(
     staged: &mut Staged,
@@ -125,30 +125,32 @@ pub fn write_target(
     out: &Output,
     points: &[Point],
     scene: &Scene,
-    geometry: Option<&Geometry>,
+    geometries: &[Geometry],
     width: Option<u32>,
     height: Option<u32>,
 ) -> Result<(), CliError> {
     let (w, h) = scene.image_size(width, height);
     let path = target.path();
     let _stage = progress::stage(format!("writing {}", path.display()));
+    // CSV and OBJ draw the lists of every group over all input points.
+    let lists = || out.merged_groups();
     let bytes = match target {
-        Target::Csv(_) => csv::edges(points, &edges_of(out)).into_bytes(),
-        Target::Obj(_) => obj::lines(points, &obj_chains(out)).into_bytes(),
+        Target::Csv(_) => csv::edges(points, &edges_of(&lists())).into_bytes(),
+        Target::Obj(_) => obj::lines(points, &obj_chains(&lists())).into_bytes(),
         Target::Geojson(_) | Target::Wkt(_) => {
-            let Some(geometry) = geometry else {
+            if geometries.is_empty() {
                 return Err(not_produced(&out.command, target));
-            };
+            }
             let mut text = if matches!(target, Target::Wkt(_)) {
-                geometry.to_wkt()
+                wkt_of(geometries)
             } else {
-                geometry.to_geojson()
+                geojson_of(geometries)
             };
             text.push('\n');
             text.into_bytes()
         }
         Target::Shp(_) => {
-            let Some(geometry) = geometry else {
+            let [geometry] = geometries else {
                 return Err(not_produced(&out.command, target));
             };
             return write_shapefile(staged, path, geometry);
@@ -249,8 +251,9 @@ pub struct Delivery<'a> {
     pub points: &'a [Point],
     /// The picture (empty when no picture is asked for).
     pub picture: &'a Scene,
-    /// Polygons and curves for GeoJSON and WKT, when the command has them.
-    pub geometry: Option<&'a Geometry>,
+    /// Polygons and curves for GeoJSON and WKT, one per result (per group with
+    /// `--group-by`); none when the command has none.
+    pub geometries: &'a [Geometry],
 }
 
 /// Writes every target (all or none of them), then the JSON to standard output (`--json`) or the summary line
@@ -269,7 +272,7 @@ pub fn deliver(
             result.out,
             result.points,
             result.picture,
-            result.geometry,
+            result.geometries,
             args.width,
             args.height,
         )?;

@@ -157,6 +157,50 @@ impl Attributes {
             }
         }
     }
+
+    /// The table of the points `kept` (indices into the points, increasing): point `k` of
+    /// the result is point `kept[k]` here, and only the records they belong to are kept.
+    ///
+    /// ```
+    /// use outliner::io::attributes::{Attributes, Field, Values};
+    /// let t = Attributes {
+    ///     fields: vec![Field { name: "d".into(), values: Values::Integer(vec![1, 2, 3]) }],
+    ///     record_of: Some(vec![0, 0, 1, 2, 2]),
+    /// };
+    /// let part = t.subset(&[3, 4]);
+    /// assert_eq!(part.fields[0].values, Values::Integer(vec![3]));
+    /// assert_eq!(part.record_of, Some(vec![0, 0]));
+    /// ```
+    pub fn subset(&self, kept: &[usize]) -> Attributes {
+        let Some(records) = &self.record_of else {
+            let mut table = self.clone();
+            table.retain_points(kept);
+            return table;
+        };
+        let mut renumbered = std::collections::HashMap::new();
+        let mut old_records = Vec::new();
+        let record_of = kept
+            .iter()
+            .map(|&i| {
+                let old = records.get(i).copied().unwrap_or(0);
+                *renumbered.entry(old).or_insert_with(|| {
+                    old_records.push(old as usize);
+                    u32::try_from(old_records.len() - 1).unwrap_or(u32::MAX)
+                })
+            })
+            .collect();
+        Attributes {
+            fields: self
+                .fields
+                .iter()
+                .map(|f| Field {
+                    name: f.name.clone(),
+                    values: pick(&f.values, &old_records),
+                })
+                .collect(),
+            record_of: Some(record_of),
+        }
+    }
 }
 
 /// The rows `kept` of `values`.

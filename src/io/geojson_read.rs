@@ -118,6 +118,37 @@ impl Locations {
     pub fn is_empty(&self) -> bool {
         self.places.is_empty()
     }
+
+    /// The locations of the points `kept` (indices into these, increasing), so that
+    /// location `k` of the result is location `kept[k]` here; only the geometries they
+    /// name are kept.
+    ///
+    /// ```
+    /// let text = br#"{"type": "GeometryCollection", "geometries": [
+    ///     {"type": "Point", "coordinates": [0, 0]},
+    ///     {"type": "MultiPoint", "coordinates": [[1, 1], [2, 2]]}]}"#;
+    /// let read = outliner::io::geojson_read::parse(text).unwrap();
+    /// let picked = read.locations.pick(&[2]);
+    /// assert_eq!(picked.len(), 1);
+    /// assert_eq!(picked.get(0).unwrap(), "geometries[1].coordinates[1]");
+    /// ```
+    pub fn pick(&self, kept: &[usize]) -> Locations {
+        let mut renumbered = std::collections::HashMap::new();
+        let mut picked = Locations::default();
+        for &i in kept {
+            let Some(&(geometry, depth, indices)) = self.places.get(i) else {
+                continue;
+            };
+            let new = *renumbered.entry(geometry).or_insert_with(|| {
+                picked
+                    .geometries
+                    .push(self.geometries[geometry as usize].clone());
+                u32::try_from(picked.geometries.len() - 1).unwrap_or(u32::MAX)
+            });
+            picked.places.push((new, depth, indices));
+        }
+        picked
+    }
 }
 
 /// Why GeoJSON could not be read.

@@ -375,6 +375,41 @@ impl InputPoints {
         }
     }
 
+    /// The points `kept` (indices into these, increasing) with their origins and
+    /// attributes: point `k` of the result is point `kept[k]` here (one group of a
+    /// `--group-by`). The CRS comes along; warnings, which are about the whole input, do not.
+    ///
+    /// ```
+    /// use outliner::io::input::{InputPoints, Origin};
+    /// let read: InputPoints = outliner::io::text::parse("0 0\n1 1\n2 2\n", "p.txt").unwrap().into();
+    /// let part = read.subset(&[0, 2]);
+    /// assert_eq!(part.points, [[0.0, 0.0], [2.0, 2.0]]);
+    /// assert_eq!(part.origin(1), Some(Origin::Line(3)));
+    /// ```
+    pub fn subset(&self, kept: &[usize]) -> InputPoints {
+        fn rows<T: Copy>(v: &[T], kept: &[usize]) -> Vec<T> {
+            kept.iter().filter_map(|&i| v.get(i).copied()).collect()
+        }
+        let origins = match &self.origins {
+            Origins::Lines(lines) => Origins::Lines(rows(lines, kept)),
+            Origins::Json(locations) => Origins::Json(locations.pick(kept)),
+            #[cfg(feature = "gis")]
+            Origins::Records(records) => Origins::Records(rows(records, kept)),
+            #[cfg(feature = "gis")]
+            Origins::Shapes(shapes) => Origins::Shapes(rows(shapes, kept)),
+            // Mesh vertices and image points carry no attributes, so they are never
+            // grouped: their places are told by the whole input only.
+            Origins::None | Origins::Vertices(_) | Origins::Image(_) => Origins::None,
+        };
+        InputPoints {
+            points: rows(&self.points, kept),
+            warnings: Vec::new(),
+            origins,
+            attributes: self.attributes.subset(kept),
+            crs: self.crs.clone(),
+        }
+    }
+
     /// What reading an image input found: its size, level and foreground, and the
     /// outline whose vertices are the points (see [`ImageRead`]); `None` for other inputs.
     ///

@@ -28,7 +28,7 @@ use std::collections::BTreeMap;
 
 /// The result object: `{"command", "input", "projection", "parameters", "triangles",
 /// "edges", "polygons", "curves", "left_out", "denoised", "hull", "vertices", "cells",
-/// "stats"}`, in that order, absent keys left out.
+/// "group_by", "groups", "stats"}`, in that order, absent keys left out.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Output {
     /// The command that produced it (`"delaunay"`, `"hull"`, …).
@@ -70,9 +70,28 @@ pub struct Output {
     /// Voronoi cells, one per distinct site.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cells: Option<Vec<Cell>>,
+    /// The field the input was grouped by (`--group-by`), when it was.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub group_by: Option<String>,
+    /// One result per group, ordered by key; the lists above are then left out.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub groups: Option<Vec<Group>>,
     /// Measurements and timings.
     #[serde(default)]
     pub stats: Stats,
+}
+
+/// One group's result: `{"key", "points", …}` followed by an [`Output`]'s keys, whose
+/// indices are positions in the whole input.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Group {
+    /// The field's value shared by the group's points, as the input has it.
+    pub key: serde_json::Value,
+    /// How many input points have it.
+    pub points: usize,
+    /// The method's result on them.
+    #[serde(flatten)]
+    pub output: Output,
 }
 
 /// The local projection of longitude/latitude input (see
@@ -319,6 +338,92 @@ impl Output {
                 .collect(),
         );
         self
+    }
+
+    /// Renames the indices of a result on a part of the input to positions in the whole
+    /// input: index `i` becomes `positions[i]` (`positions` increasing, so that every
+    /// order and every `i < j` is kept). Voronoi vertices are not points, so they keep
+    /// their numbers.
+    ///
+    /// ```
+    /// use outliner::io::json::{Curve, Output};
+    /// let mut out = Output {
+    ///     edges: Some(vec![[0, 1]]),
+    ///     curves: Some(vec![Curve { closed: false, vertices: vec![1, 0] }]),
+    ///     ..Output::default()
+    /// };
+    /// out.to_positions(&[4, 9]);
+    /// assert_eq!(out.edges, Some(vec![[4, 9]]));
+    /// assert_eq!(out.curves.unwrap()[0].vertices, vec![9, 4]);
+    /// ```
+    pub fn to_positions(&mut self, positions: &[usize]) {
+        let at = |i: &mut usize| *i = positions.get(*i).copied().unwrap_or(*i);
+        let all = |list: &mut Vec<usize>| list.iter_mut().for_each(at);
+        self.input.duplicates.iter_mut().flatten().for_each(at);
+        self.triangles.iter_mut().flatten().flatten().for_each(at);
+        self.edges.iter_mut().flatten().flatten().for_each(at);
+        for polygon in self.polygons.iter_mut().flatten() {
+            all(&mut polygon.exterior);
+            polygon.holes.iter_mut().for_each(all);
+        }
+        for curve in self.curves.iter_mut().flatten() {
+            all(&mut curve.vertices);
+        }
+        if let Some(left_out) = &mut self.left_out {
+            all(&mut left_out.noise);
+            all(&mut left_out.outliers);
+        }
+        self.denoised
+            .iter_mut()
+            .flatten()
+            .for_each(|d| at(&mut d.vertex));
+        self.hull.iter_mut().for_each(all);
+        self.cells
+            .iter_mut()
+            .flatten()
+            .for_each(|c| at(&mut c.site));
+        self.stats.branch_vertices.iter_mut().for_each(all);
+    }
+
+    /// The lists of every group in one output (triangles, edges, polygons, curves, hull
+    /// concatenated in group order; their indices are already the input's), for the
+    /// formats that draw lists of indices over all input points (CSV, OBJ); an output
+    /// without groups as it is.
+    ///
+    /// ```
+    /// use outliner::io::json::{Group, Output};
+    /// let group = |edges: Vec<[usize; 2]>| Group {
+    ///     output: Output { edges: Some(edges), ..Output::default() },
+    ///     ..Group::default()
+    /// };
+    /// let out = Output { groups: Some(vec![group(vec![[0, 2]]), group(vec![[1, 3]])]), ..Output::default() };
+    /// assert_eq!(out.merged_groups().edges, Some(vec![[0, 2], [1, 3]]));
+    /// ```
+    pub fn merged_groups(&self) -> Output {
+        let Some(groups) = &self.groups else {
+            return self.clone();
+        };
+        fn join<T: Clone>(lists: impl Iterator<Item = Option<Vec<T>>>) -> Option<Vec<T>> {
+            lists.fold(None, |all, list| match (all, list) {
+                (None, list) => list,
+                (Some(mut all), Some(list)) => {
+                    all.extend(list);
+                    Some(all)
+                }
+                (all, None) => all,
+            })
+        }
+        let outputs = || groups.iter().map(|g| &g.output);
+        Output {
+            command: self.command.clone(),
+            input: self.input.clone(),
+            triangles: join(outputs().map(|o| o.triangles.clone())),
+            edges: join(outputs().map(|o| o.edges.clone())),
+            polygons: join(outputs().map(|o| o.polygons.clone())),
+            curves: join(outputs().map(|o| o.curves.clone())),
+            hull: join(outputs().map(|o| o.hull.clone())),
+            ..Output::default()
+        }
     }
 
     /// Records the time of a step in milliseconds.

@@ -1,0 +1,441 @@
+//! `--group-by` through the binary: one result per group equal to running the group
+//! alone, indices into the whole input, group values and counts on every feature, LAS
+//! classes and point sources, errors that name the group.
+#![cfg(feature = "cli")]
+
+use outliner::geometry::Point;
+use serde_json::{Value, json};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_outliner");
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("groups-{name}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(BIN).args(args).output().unwrap()
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn error(args: &[&str]) -> String {
+    let out = run(args);
+    assert_eq!(out.status.code(), Some(1), "{args:?}");
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    stderr
+}
+
+fn read_json(path: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// A ring of `n` points around `centre` with a bite out of it, plus scattered inner
+/// points: enough for an α-shape with a concave side.
+fn district(centre: Point, n: usize, seed: u64) -> Vec<Point> {
+    let mut state = seed;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            let angle = next() * std::f64::consts::TAU;
+            let r = 200.0 * next().sqrt();
+            let bite = if angle.cos() > 0.7 { 0.4 } else { 1.0 };
+            [
+                centre[0] + r * bite * angle.cos(),
+                centre[1] + r * angle.sin(),
+            ]
+        })
+        .collect()
+}
+
+/// A GeoJSON feature with a MultiPoint of `points` and `properties`.
+fn feature(points: &[Point], properties: Value) -> Value {
+    json!({
+        "type": "Feature",
+        "properties": properties,
+        "geometry": {"type": "MultiPoint", "coordinates": points},
+    })
+}
+
+fn collection(features: Vec<Value>) -> String {
+    json!({"type": "FeatureCollection", "features": features}).to_string()
+}
+
+/// The geometry of each feature of a FeatureCollection.
+fn geometries(geojson: &Value) -> Vec<Value> {
+    geojson["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["geometry"].clone())
+        .collect()
+}
+
+#[test]
+fn three_districts_give_the_results_of_each_district_alone() {
+    let dir = scratch("districts");
+    // Metric coordinates (outside the longitude/latitude range): planar. Each district
+    // is two features, listed out of key order and interleaved, so that groups gather
+    // points from several records in input order.
+    let names = ["south", "east", "north"];
+    let centres = [[5000.0, 1000.0], [9000.0, 3000.0], [5000.0, 6000.0]];
+    let parts: Vec<Vec<Point>> = (0..6)
+        .map(|k| district(centres[k % 3], 150, k as u64 + 1))
+        .collect();
+    let features: Vec<Value> = parts
+        .iter()
+        .enumerate()
+        .map(|(k, p)| feature(p, json!({"district": names[k % 3], "block": k})))
+        .collect();
+    let all = dir.join("all.geojson");
+    std::fs::write(&all, collection(features.clone())).unwrap();
+    let (geo, js) = (dir.join("all-out.geojson"), dir.join("all-out.json"));
+    let args = ["alpha", "--radius", "40"];
+    ok(&[
+        &args[..],
+        &[all.to_str().unwrap(), "--group-by", "district"],
+        &["-o", geo.to_str().unwrap(), "-o", js.to_str().unwrap()],
+    ]
+    .concat());
+    let grouped = read_json(&geo);
+    let report = read_json(&js);
+    assert_eq!(report["group_by"], "district");
+    assert_eq!(report["input"]["points"], 900);
+    let keys: Vec<&Value> = report["groups"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| &g["key"])
+        .collect();
+    assert_eq!(keys, [&json!("east"), &json!("north"), &json!("south")]);
+    // The input's points, in input order, to check the group's indices against.
+    let input: Vec<Point> = parts.iter().flatten().copied().collect();
+    let mut features_seen = 0;
+    for (g, name) in ["east", "north", "south"].iter().enumerate() {
+        let k = names.iter().position(|n| n == name).unwrap();
+        let alone_in = dir.join(format!("{name}.geojson"));
+        std::fs::write(
+            &alone_in,
+            collection(vec![features[k].clone(), features[k + 3].clone()]),
+        )
+        .unwrap();
+        let (alone_geo, alone_js) = (
+            dir.join(format!("{name}-out.geojson")),
+            dir.join(format!("{name}-out.json")),
+        );
+        ok(&[
+            &args[..],
+            &[alone_in.to_str().unwrap()],
+            &[
+                "-o",
+                alone_geo.to_str().unwrap(),
+                "-o",
+                alone_js.to_str().unwrap(),
+            ],
+        ]
+        .concat());
+        let alone = read_json(&alone_geo);
+        let alone_features = geometries(&alone);
+        let n = alone_features.len();
+        assert_eq!(
+            geometries(&grouped)[features_seen..features_seen + n],
+            alone_features[..],
+            "{name}: the group's features differ from the district run alone"
+        );
+        for f in &grouped["features"].as_array().unwrap()[features_seen..features_seen + n] {
+            assert_eq!(f["properties"]["district"], *name);
+            assert_eq!(f["properties"]["points"], 300);
+            assert_eq!(f["properties"]["method"], "alpha");
+        }
+        features_seen += n;
+        // Indices: the group's are positions in the whole input; the district alone's
+        // are positions in its own file. Both name the same points.
+        let group = &report["groups"][g];
+        let own = read_json(&alone_js);
+        assert_eq!(group["points"], 300);
+        let alone_points: Vec<Point> = [&parts[k][..], &parts[k + 3][..]].concat();
+        let ring = |polygon: &Value, points: &[Point]| -> Vec<Point> {
+            polygon["exterior"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|i| points[i.as_u64().unwrap() as usize])
+                .collect()
+        };
+        let grouped_rings: Vec<Vec<Point>> = group["polygons"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| ring(p, &input))
+            .collect();
+        let alone_rings: Vec<Vec<Point>> = own["polygons"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| ring(p, &alone_points))
+            .collect();
+        assert!(!grouped_rings.is_empty());
+        assert_eq!(grouped_rings, alone_rings, "{name}");
+        assert_eq!(group["stats"]["area"], own["stats"]["area"]);
+    }
+    assert_eq!(features_seen, grouped["features"].as_array().unwrap().len());
+}
+
+#[test]
+fn one_input_feature_brings_its_properties() {
+    let dir = scratch("one-feature");
+    let path = dir.join("park.geojson");
+    let points = district([3000.0, 3000.0], 60, 9);
+    std::fs::write(
+        &path,
+        collection(vec![feature(
+            &points,
+            json!({"name": "park", "method": "survey"}),
+        )]),
+    )
+    .unwrap();
+    let out = dir.join("hull.geojson");
+    ok(&["hull", path.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    let properties = &read_json(&out)["features"][0]["properties"];
+    assert_eq!(properties["name"], "park");
+    // The method's own keys win over an input property of the same name.
+    assert_eq!(properties["method"], "hull");
+    // Several features: no single record's properties come along.
+    let two = dir.join("two.geojson");
+    let half = points.len() / 2;
+    std::fs::write(
+        &two,
+        collection(vec![
+            feature(&points[..half], json!({"name": "a"})),
+            feature(&points[half..], json!({"name": "b"})),
+        ]),
+    )
+    .unwrap();
+    ok(&["hull", two.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(
+        read_json(&out)["features"][0]["properties"]
+            .get("name")
+            .is_none()
+    );
+    // Grouped by a field that is unique per feature: each group is one feature.
+    ok(&[
+        "hull",
+        two.to_str().unwrap(),
+        "--group-by",
+        "name",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let names: Vec<Value> = read_json(&out)["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["properties"]["name"].clone())
+        .collect();
+    assert_eq!(names, [json!("a"), json!("b")]);
+}
+
+/// A LAS tile made with the `las` crate: two buildings (class 6) from two flight lines
+/// (point source 1 and 2), ground (class 2) around them from source 3.
+fn las_tile(path: &Path) -> usize {
+    let mut builder = las::Builder::from((1, 4));
+    builder.point_format = las::point::Format::new(6).unwrap();
+    let scale = las::Transform {
+        scale: 0.001,
+        offset: 0.0,
+    };
+    builder.transforms = las::Vector {
+        x: scale,
+        y: scale,
+        z: scale,
+    };
+    let header = builder.into_header().unwrap();
+    let mut writer = las::Writer::from_path(path, header).unwrap();
+    let mut n = 0;
+    let mut put = |points: Vec<Point>, class: u8, source: u16| {
+        for p in points {
+            let point = las::Point {
+                x: p[0],
+                y: p[1],
+                classification: las::point::Classification::new(class).unwrap(),
+                point_source_id: source,
+                gps_time: Some(0.0),
+                ..las::Point::default()
+            };
+            writer.write_point(point).unwrap();
+            n += 1;
+        }
+    };
+    put(district([1000.0, 1000.0], 80, 1), 6, 1);
+    put(district([1600.0, 1000.0], 80, 2), 6, 2);
+    put(
+        district([1300.0, 1300.0], 200, 3)
+            .iter()
+            .map(|p| [p[0] * 1.5 - 650.0, p[1]])
+            .collect(),
+        2,
+        3,
+    );
+    writer.close().unwrap();
+    n
+}
+
+#[test]
+fn a_las_tile_gives_one_footprint_per_class_and_per_point_source() {
+    let dir = scratch("las");
+    let tile = dir.join("tile.las");
+    let n = las_tile(&tile);
+    let out = dir.join("classes.geojson");
+    ok(&[
+        "hull",
+        tile.to_str().unwrap(),
+        "--group-by",
+        "classification",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let classes = read_json(&out);
+    let features = classes["features"].as_array().unwrap();
+    let keys: Vec<(Value, Value)> = features
+        .iter()
+        .map(|f| {
+            (
+                f["properties"]["classification"].clone(),
+                f["properties"]["points"].clone(),
+            )
+        })
+        .collect();
+    assert_eq!(keys, [(json!(2), json!(200)), (json!(6), json!(160))]);
+    let sources = ok(&[
+        "hull",
+        tile.to_str().unwrap(),
+        "--group-by",
+        "point_source_id",
+        "--json",
+    ]);
+    let sources: Value = serde_json::from_str(&sources).unwrap();
+    let groups = sources["groups"].as_array().unwrap();
+    assert_eq!(
+        groups.iter().map(|g| g["key"].clone()).collect::<Vec<_>>(),
+        [json!(1), json!(2), json!(3)]
+    );
+    assert_eq!(
+        groups
+            .iter()
+            .map(|g| g["points"].as_u64().unwrap())
+            .sum::<u64>() as usize,
+        n
+    );
+    // Source 2's hull names points 80..160 of the tile.
+    let hull: Vec<u64> = groups[1]["hull"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i.as_u64().unwrap())
+        .collect();
+    assert!(hull.iter().all(|i| (80..160).contains(i)), "{hull:?}");
+    // The summary names each group.
+    let summary = ok(&[
+        "hull",
+        tile.to_str().unwrap(),
+        "--group-by",
+        "classification",
+    ]);
+    assert!(
+        summary.contains("classification=2: hull: 200 points"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("hull: 2 groups by classification, 360 points"),
+        "{summary}"
+    );
+}
+
+#[test]
+fn csv_columns_group_and_errors_name_the_group_or_the_fields() {
+    let dir = scratch("csv");
+    let csv = dir.join("p.csv");
+    std::fs::write(
+        &csv,
+        "x,y,id\n0,0,a\n1,0,a\n0,1,a\n1,1,a\n10,10,b\n11,10,b\n5,5,c\n6,6,c\n",
+    )
+    .unwrap();
+    let err = error(&[
+        "alpha",
+        "--optimal",
+        csv.to_str().unwrap(),
+        "--group-by",
+        "id",
+    ]);
+    assert!(err.contains("group id=b: "), "{err}");
+    assert!(err.contains("p.csv"), "{err}");
+    let out: Value = serde_json::from_str(&ok(&[
+        "hull",
+        csv.to_str().unwrap(),
+        "--group-by",
+        "id",
+        "--json",
+    ]))
+    .unwrap();
+    let hulls: Vec<Value> = out["groups"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| g["hull"].clone())
+        .collect();
+    assert_eq!(hulls, [json!([0, 1, 3, 2]), json!([4, 5]), json!([6, 7])]);
+    let geo = dir.join("p.geojson");
+    std::fs::write(
+        &geo,
+        collection(vec![feature(
+            &[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
+            json!({"kind": 1}),
+        )]),
+    )
+    .unwrap();
+    let err = error(&["hull", geo.to_str().unwrap(), "--group-by", "district"]);
+    assert!(
+        err.contains("--group-by district: no such field (the input has kind)"),
+        "{err}"
+    );
+    let txt = dir.join("p.txt");
+    std::fs::write(&txt, "0 0\n1 0\n0 1\n").unwrap();
+    let err = error(&["hull", txt.to_str().unwrap(), "--group-by", "id"]);
+    assert!(
+        err.contains("column \"id\" is named, but the input has no header"),
+        "{err}"
+    );
+    let wkt = dir.join("p.wkt");
+    std::fs::write(&wkt, "MULTIPOINT ((0 0), (1 0), (0 1))").unwrap();
+    let err = error(&["hull", wkt.to_str().unwrap(), "--group-by", "id"]);
+    assert!(err.contains("has no attributes"), "{err}");
+    let shp = dir.join("out.shp");
+    let err = error(&[
+        "hull",
+        csv.to_str().unwrap(),
+        "--group-by",
+        "id",
+        "-o",
+        shp.to_str().unwrap(),
+    ]);
+    assert!(err.contains("write .geojson"), "{err}");
+    assert!(!shp.exists());
+}
