@@ -245,6 +245,8 @@ pub enum InputFormat {
     Las,
     /// An ESRI shapefile (.shp, with its .dbf and .prj).
     Shapefile,
+    /// FlatGeobuf (.fgb): the vertices of every feature.
+    Flatgeobuf,
 }
 
 /// Options of `sample`.

@@ -38,6 +38,7 @@ fn given_format(args: &RunArgs) -> Option<Format> {
         InputFormat::Wkt => Format::Wkt,
         InputFormat::Las => Format::Las,
         InputFormat::Shapefile => Format::Shapefile,
+        InputFormat::Flatgeobuf => Format::FlatGeobuf,
     })
 }
 

@@ -1,9 +1,9 @@
 //! Which format an input is in, from its bytes first and its extension second.
 //!
 //! Binary formats are known by their signatures (PNG, JPEG and other images, GLB, LAS/LAZ,
-//! shapefile); text by its first word (a JSON document is GeoJSON unless it is
+//! shapefile, FlatGeobuf); text by its first word (a JSON document is GeoJSON unless it is
 //! a glTF model, `POINT (…)` and its kin are WKT, `v 1 2 3` lines are OBJ). Formats that
-//! outliner does not read (GeoPackage, FlatGeobuf, KML, GML, ZIP, gzip, PDF, Parquet, a lone `.dbf`)
+//! outliner does not read (GeoPackage, KML, GML, ZIP, gzip, PDF, Parquet, a lone `.dbf`)
 //! are named, so that the error says what the file is instead of "not UTF-8 text".
 //!
 //! ```
@@ -31,7 +31,7 @@ pub enum Detected {
 }
 
 /// Signatures at the start of a file, and the format each means.
-const SIGNATURES: [(&[u8], InputFormat); 9] = [
+const SIGNATURES: [(&[u8], InputFormat); 10] = [
     (b"\x89PNG\r\n\x1a\n", InputFormat::Image),
     (b"\xFF\xD8\xFF", InputFormat::Image),
     (b"GIF87a", InputFormat::Image),
@@ -41,15 +41,11 @@ const SIGNATURES: [(&[u8], InputFormat); 9] = [
     (b"glTF", InputFormat::Gltf),
     (b"LASF", InputFormat::Las),
     (b"\x00\x00\x27\x0A", InputFormat::Shapefile),
+    (b"fgb\x03", InputFormat::FlatGeobuf),
 ];
 
 /// Signatures of formats outliner does not read, and what to say about them.
-const FOREIGN: [(&[u8], &str); 7] = [
-    (
-        b"fgb\x03",
-        "FlatGeobuf, which outliner does not read yet; convert it to a shapefile or GeoJSON \
-         (ogr2ogr points.shp input.fgb)",
-    ),
+const FOREIGN: [(&[u8], &str); 6] = [
     (
         b"SQLite format 3\0",
         "a SQLite database (GeoPackage?), which outliner does not read; export the layer to \
@@ -82,6 +78,7 @@ fn binary_extension(ext: &str) -> Option<InputFormat> {
         "glb" => Some(InputFormat::Gltf),
         "las" | "laz" => Some(InputFormat::Las),
         "shp" => Some(InputFormat::Shapefile),
+        "fgb" => Some(InputFormat::FlatGeobuf),
         _ => None,
     }
 }
@@ -96,7 +93,7 @@ fn binary_extension(ext: &str) -> Option<InputFormat> {
 /// // Four bytes of nothing in particular.
 /// let Detected::Unreadable(why) = detect(&[0, 1, 2, 3], None) else { panic!() };
 /// assert_eq!(why, "binary data (00 01 02 03) in no format outliner reads (text, GeoJSON, WKT, \
-///     OBJ, glTF/GLB, PNG/JPEG, LAS/LAZ, shapefile)");
+///     OBJ, glTF/GLB, PNG/JPEG, LAS/LAZ, shapefile, FlatGeobuf)");
 /// // A truncated PNG named .png goes to the image reader, which says what is wrong.
 /// assert_eq!(detect(&[0x89, b'P'], Some("a.png".as_ref())), Detected::Format(InputFormat::Image));
 /// ```
@@ -151,7 +148,7 @@ fn unknown_binary(bytes: &[u8]) -> String {
     let first: Vec<String> = bytes.iter().take(8).map(|b| format!("{b:02x}")).collect();
     format!(
         "binary data ({}) in no format outliner reads (text, GeoJSON, WKT, OBJ, glTF/GLB, \
-         PNG/JPEG, LAS/LAZ, shapefile)",
+         PNG/JPEG, LAS/LAZ, shapefile, FlatGeobuf)",
         first.join(" ")
     )
 }
@@ -263,7 +260,7 @@ mod tests {
             InputFormat::Gltf
         );
         assert_eq!(format(b"glTF\x02\0\0\0", None), InputFormat::Gltf);
-        assert!(unreadable(b"fgb\x03fgb\x00", None).contains("FlatGeobuf"));
+        assert_eq!(format(b"fgb\x03fgb\x00", None), InputFormat::FlatGeobuf);
         assert_eq!(format(b"\0\0\x27\x0a\0\0", None), InputFormat::Shapefile);
         assert_eq!(format(b"# cube\nv 0 0 0\n", None), InputFormat::Obj);
         assert_eq!(format(b"\xEF\xBB\xBFx,y\n1,2\n", None), InputFormat::Text);

@@ -69,6 +69,8 @@ pub enum InputFormat {
     /// An ESRI shapefile `.shp`, with its `.dbf` and `.prj` beside it
     /// ([`shapefile_read`](super::shapefile_read), feature `gis`).
     Shapefile,
+    /// FlatGeobuf ([`fgb_read`](super::fgb_read), feature `gis`).
+    FlatGeobuf,
 }
 
 impl InputFormat {
@@ -91,6 +93,7 @@ impl InputFormat {
             "wkt" => InputFormat::Wkt,
             "las" | "laz" => InputFormat::Las,
             "shp" => InputFormat::Shapefile,
+            "fgb" => InputFormat::FlatGeobuf,
             "png" | "jpg" | "jpeg" | "gif" | "bmp" | "tif" | "tiff" | "webp" | "pgm" | "pbm" => {
                 InputFormat::Image
             }
@@ -114,6 +117,7 @@ impl InputFormat {
             InputFormat::Wkt => "WKT",
             InputFormat::Las => "LAS",
             InputFormat::Shapefile => "shapefile",
+            InputFormat::FlatGeobuf => "FlatGeobuf",
         }
     }
 
@@ -141,9 +145,10 @@ impl std::str::FromStr for InputFormat {
             "wkt" => Ok(InputFormat::Wkt),
             "las" | "laz" => Ok(InputFormat::Las),
             "shapefile" | "shp" => Ok(InputFormat::Shapefile),
+            "flatgeobuf" | "fgb" => Ok(InputFormat::FlatGeobuf),
             _ => Err(format!(
                 "unknown input format \"{s}\" (expected text, geojson, obj, gltf, image, wkt, \
-                 las or shapefile)"
+                 las, shapefile or flatgeobuf)"
             )),
         }
     }
@@ -306,6 +311,9 @@ enum Origins {
     /// Shapefile: the 0-based shape of each point.
     #[cfg(feature = "gis")]
     Shapes(Vec<u32>),
+    /// FlatGeobuf: the 0-based feature of each point.
+    #[cfg(feature = "gis")]
+    Features(Vec<u32>),
 }
 
 /// Points read from an input, and where each came from.
@@ -372,6 +380,10 @@ impl InputPoints {
             Origins::Shapes(shapes) => shapes
                 .get(index)
                 .map(|s| Origin::Place(format!("shape {s}"))),
+            #[cfg(feature = "gis")]
+            Origins::Features(features) => features
+                .get(index)
+                .map(|f| Origin::Place(format!("feature {f}"))),
         }
     }
 
@@ -397,6 +409,8 @@ impl InputPoints {
             Origins::Records(records) => Origins::Records(rows(records, kept)),
             #[cfg(feature = "gis")]
             Origins::Shapes(shapes) => Origins::Shapes(rows(shapes, kept)),
+            #[cfg(feature = "gis")]
+            Origins::Features(features) => Origins::Features(rows(features, kept)),
             // Mesh vertices and image points carry no attributes, so they are never
             // grouped: their places are told by the whole input only.
             Origins::None | Origins::Vertices(_) | Origins::Image(_) => Origins::None,
@@ -572,6 +586,16 @@ pub enum InputError {
         /// What was wrong, and where.
         #[source]
         error: super::shapefile_read::ShapefileError,
+    },
+    /// A FlatGeobuf file could not be read.
+    #[cfg(feature = "gis")]
+    #[error("{input}: {error}")]
+    FlatGeobuf {
+        /// The path, or `<stdin>`.
+        input: String,
+        /// What was wrong, and where.
+        #[source]
+        error: super::fgb_read::FgbError,
     },
     /// The input is empty, or in a format outliner does not read (named).
     #[error("{input}: {what}")]
@@ -879,6 +903,7 @@ fn read_format(
         InputFormat::Wkt => read_wkt(bytes, input),
         InputFormat::Las => read_las(bytes, input, options),
         InputFormat::Shapefile => read_shapefile(bytes, input, path),
+        InputFormat::FlatGeobuf => read_fgb(bytes, input),
     }
 }
 
@@ -939,6 +964,30 @@ fn read_shapefile(
         attributes: read.attributes,
         crs: read.crs,
         ..InputPoints::default()
+    })
+}
+
+#[cfg(feature = "gis")]
+fn read_fgb(bytes: &[u8], input: &str) -> Result<InputPoints, InputError> {
+    let read = super::fgb_read::read(bytes).map_err(|error| InputError::FlatGeobuf {
+        input: input.to_owned(),
+        error,
+    })?;
+    Ok(InputPoints {
+        points: read.points,
+        origins: Origins::Features(read.features),
+        attributes: read.attributes,
+        crs: read.crs,
+        ..InputPoints::default()
+    })
+}
+
+#[cfg(not(feature = "gis"))]
+fn read_fgb(_bytes: &[u8], input: &str) -> Result<InputPoints, InputError> {
+    Err(InputError::Disabled {
+        input: input.to_owned(),
+        format: "FlatGeobuf",
+        feature: "gis",
     })
 }
 

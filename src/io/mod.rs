@@ -31,6 +31,8 @@ pub mod crs;
 pub mod csv;
 pub mod detect;
 pub mod echo;
+#[cfg(feature = "gis")]
+pub mod fgb_read;
 pub mod geojson;
 pub mod geojson_read;
 #[cfg(feature = "mesh")]
