@@ -200,6 +200,14 @@ enum Content {
 /// result has no geometry.
 fn content(target: &Target, result: &Delivery<'_>, args: &RunArgs) -> Result<Content, CliError> {
     let out = result.out;
+    // CSV and OBJ draw the lists of every group over all input points.
+    let merged;
+    let lists = if out.groups.is_some() {
+        merged = out.merged_groups();
+        &merged
+    } else {
+        out
+    };
     let (w, h) = result.picture.image_size(args.width, args.height);
     let geometry_text = |wkt: bool| {
         if result.geometries.is_empty() {
@@ -215,8 +223,8 @@ fn content(target: &Target, result: &Delivery<'_>, args: &RunArgs) -> Result<Con
     };
     Ok(Content::Bytes(match target.format {
         Format::Json => return Ok(Content::Json),
-        Format::Csv => csv::edges(result.points, &edges_of(out)).into_bytes(),
-        Format::Obj => obj::lines(result.points, &obj_chains(out)).into_bytes(),
+        Format::Csv => csv::edges(result.points, &edges_of(lists)).into_bytes(),
+        Format::Obj => obj::lines(result.points, &obj_chains(lists)).into_bytes(),
         Format::Geojson => geometry_text(false)?,
         Format::Wkt => geometry_text(true)?,
         Format::Png => png::encode(result.picture, w, h).map_err(|error| CliError::Render {

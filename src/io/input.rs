@@ -69,6 +69,8 @@ pub enum InputFormat {
     /// An ESRI shapefile `.shp`, with its `.dbf` and `.prj` beside it
     /// ([`shapefile_read`](super::shapefile_read), feature `gis`).
     Shapefile,
+    /// FlatGeobuf ([`fgb_read`](super::fgb_read), feature `gis`).
+    FlatGeobuf,
 }
 
 impl InputFormat {
@@ -91,6 +93,7 @@ impl InputFormat {
             "wkt" => InputFormat::Wkt,
             "las" | "laz" => InputFormat::Las,
             "shp" => InputFormat::Shapefile,
+            "fgb" => InputFormat::FlatGeobuf,
             "png" | "jpg" | "jpeg" | "gif" | "bmp" | "tif" | "tiff" | "webp" | "pgm" | "pbm" => {
                 InputFormat::Image
             }
@@ -114,6 +117,7 @@ impl InputFormat {
             InputFormat::Wkt => "WKT",
             InputFormat::Las => "LAS",
             InputFormat::Shapefile => "shapefile",
+            InputFormat::FlatGeobuf => "FlatGeobuf",
         }
     }
 
@@ -141,9 +145,10 @@ impl std::str::FromStr for InputFormat {
             "wkt" => Ok(InputFormat::Wkt),
             "las" | "laz" => Ok(InputFormat::Las),
             "shapefile" | "shp" => Ok(InputFormat::Shapefile),
+            "flatgeobuf" | "fgb" => Ok(InputFormat::FlatGeobuf),
             _ => Err(format!(
                 "unknown input format \"{s}\" (expected text, geojson, obj, gltf, image, wkt, \
-                 las or shapefile)"
+                 las, shapefile or flatgeobuf)"
             )),
         }
     }
@@ -306,6 +311,9 @@ enum Origins {
     /// Shapefile: the 0-based shape of each point.
     #[cfg(feature = "gis")]
     Shapes(Vec<u32>),
+    /// FlatGeobuf: the 0-based feature of each point.
+    #[cfg(feature = "gis")]
+    Features(Vec<u32>),
 }
 
 /// Points read from an input, and where each came from.
@@ -372,6 +380,47 @@ impl InputPoints {
             Origins::Shapes(shapes) => shapes
                 .get(index)
                 .map(|s| Origin::Place(format!("shape {s}"))),
+            #[cfg(feature = "gis")]
+            Origins::Features(features) => features
+                .get(index)
+                .map(|f| Origin::Place(format!("feature {f}"))),
+        }
+    }
+
+    /// The points `kept` (indices into these, increasing) with their origins and
+    /// attributes: point `k` of the result is point `kept[k]` here (one group of a
+    /// `--group-by`). The CRS comes along; warnings, which are about the whole input, do not.
+    ///
+    /// ```
+    /// use outliner::io::input::{InputPoints, Origin};
+    /// let read: InputPoints = outliner::io::text::parse("0 0\n1 1\n2 2\n", "p.txt").unwrap().into();
+    /// let part = read.subset(&[0, 2]);
+    /// assert_eq!(part.points, [[0.0, 0.0], [2.0, 2.0]]);
+    /// assert_eq!(part.origin(1), Some(Origin::Line(3)));
+    /// ```
+    pub fn subset(&self, kept: &[usize]) -> InputPoints {
+        fn rows<T: Copy>(v: &[T], kept: &[usize]) -> Vec<T> {
+            kept.iter().filter_map(|&i| v.get(i).copied()).collect()
+        }
+        let origins = match &self.origins {
+            Origins::Lines(lines) => Origins::Lines(rows(lines, kept)),
+            Origins::Json(locations) => Origins::Json(locations.pick(kept)),
+            #[cfg(feature = "gis")]
+            Origins::Records(records) => Origins::Records(rows(records, kept)),
+            #[cfg(feature = "gis")]
+            Origins::Shapes(shapes) => Origins::Shapes(rows(shapes, kept)),
+            #[cfg(feature = "gis")]
+            Origins::Features(features) => Origins::Features(rows(features, kept)),
+            // Mesh vertices and image points carry no attributes, so they are never
+            // grouped: their places are told by the whole input only.
+            Origins::None | Origins::Vertices(_) | Origins::Image(_) => Origins::None,
+        };
+        InputPoints {
+            points: rows(&self.points, kept),
+            warnings: Vec::new(),
+            origins,
+            attributes: self.attributes.subset(kept),
+            crs: self.crs.clone(),
         }
     }
 
@@ -537,6 +586,16 @@ pub enum InputError {
         /// What was wrong, and where.
         #[source]
         error: super::shapefile_read::ShapefileError,
+    },
+    /// A FlatGeobuf file could not be read.
+    #[cfg(feature = "gis")]
+    #[error("{input}: {error}")]
+    FlatGeobuf {
+        /// The path, or `<stdin>`.
+        input: String,
+        /// What was wrong, and where.
+        #[source]
+        error: super::fgb_read::FgbError,
     },
     /// The input is empty, or in a format outliner does not read (named).
     #[error("{input}: {what}")]
@@ -844,6 +903,7 @@ fn read_format(
         InputFormat::Wkt => read_wkt(bytes, input),
         InputFormat::Las => read_las(bytes, input, options),
         InputFormat::Shapefile => read_shapefile(bytes, input, path),
+        InputFormat::FlatGeobuf => read_fgb(bytes, input),
     }
 }
 
@@ -904,6 +964,30 @@ fn read_shapefile(
         attributes: read.attributes,
         crs: read.crs,
         ..InputPoints::default()
+    })
+}
+
+#[cfg(feature = "gis")]
+fn read_fgb(bytes: &[u8], input: &str) -> Result<InputPoints, InputError> {
+    let read = super::fgb_read::read(bytes).map_err(|error| InputError::FlatGeobuf {
+        input: input.to_owned(),
+        error,
+    })?;
+    Ok(InputPoints {
+        points: read.points,
+        origins: Origins::Features(read.features),
+        attributes: read.attributes,
+        crs: read.crs,
+        ..InputPoints::default()
+    })
+}
+
+#[cfg(not(feature = "gis"))]
+fn read_fgb(_bytes: &[u8], input: &str) -> Result<InputPoints, InputError> {
+    Err(InputError::Disabled {
+        input: input.to_owned(),
+        format: "FlatGeobuf",
+        feature: "gis",
     })
 }
 

@@ -165,7 +165,24 @@ pub struct Field {
 /// The width of a numeric field (GDAL's for reals).
 const NUMERIC_WIDTH: u8 = 24;
 
-/// The `.dbf` fields of `attributes`, after the `id` field every shapefile we write has:
+/// The name of the record-number field every shapefile we write has: `id`, or `fid` when a
+/// property is itself named `id` (as when grouping by an `id` field), so that the property
+/// keeps its name.
+///
+/// ```
+/// use outliner::io::shapefile_write::record_field;
+/// let grouped = serde_json::json!({"ID": "a", "points": 4});
+/// assert_eq!(record_field(&[grouped.as_object().unwrap().clone()]), "fid");
+/// assert_eq!(record_field(&[]), "id");
+/// ```
+pub fn record_field(attributes: &[Map<String, Value>]) -> &'static str {
+    let named_id = attributes
+        .iter()
+        .any(|map| map.keys().any(|key| key.eq_ignore_ascii_case("id")));
+    if named_id { "fid" } else { "id" }
+}
+
+/// The `.dbf` fields of `attributes`, after the [`record_field`] every shapefile we write has:
 /// one per key, in the order first seen; named by the key cut to 10 bytes (made unique
 /// by a number at the end); numeric when every value is a number (with as many decimals,
 /// up to 15, as the largest value leaves room for in 24 characters; none when all are
@@ -189,7 +206,7 @@ pub fn fields(attributes: &[Map<String, Value>]) -> Vec<Field> {
             }
         }
     }
-    let mut names = vec!["id".to_owned()];
+    let mut names = vec![record_field(attributes).to_owned()];
     keys.into_iter()
         .map(|key| {
             let values: Vec<&Value> = attributes
@@ -295,8 +312,9 @@ fn write_parts(
         )))
     };
     let fields = fields(attributes);
+    let id = record_field(attributes);
     let mut table =
-        TableWriterBuilder::new().add_numeric_field("id".try_into().map_err(name_error)?, 10, 0);
+        TableWriterBuilder::new().add_numeric_field(id.try_into().map_err(name_error)?, 10, 0);
     for field in &fields {
         let name = field.name.as_str().try_into().map_err(name_error)?;
         table = match field.kind {
@@ -310,7 +328,7 @@ fn write_parts(
     let mut writer = shapefile::Writer::from_path(temporary, table).map_err(shape_error)?;
     let record = |k: usize| {
         let mut r = dbase::Record::default();
-        r.insert("id".into(), FieldValue::Numeric(Some(k as f64)));
+        r.insert(id.into(), FieldValue::Numeric(Some(k as f64)));
         for field in &fields {
             let value = attributes.get(k).and_then(|m| m.get(&field.key));
             r.insert(field.name.clone(), field_value(field, value));
