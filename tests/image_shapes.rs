@@ -436,3 +436,136 @@ fn a_dashed_and_a_dotted_ellipse_each_become_one_closed_curve() {
     // The ellipse is about 714 px long: 60 dots.
     assert!((59..=61).contains(&n), "one point per dot: {n}");
 }
+
+/// Whether closed segments `a` and `b` meet, by exact orientation tests.
+fn segments_meet(a: [Point; 2], b: [Point; 2]) -> bool {
+    use outliner::geometry::{Orientation, orientation};
+    let (o1, o2) = (orientation(a[0], a[1], b[0]), orientation(a[0], a[1], b[1]));
+    let (o3, o4) = (orientation(b[0], b[1], a[0]), orientation(b[0], b[1], a[1]));
+    if o1 == Orientation::Collinear && o2 == Orientation::Collinear {
+        let within = |p: Point, [q, r]: [Point; 2]| {
+            (q[0].min(r[0])..=q[0].max(r[0])).contains(&p[0])
+                && (q[1].min(r[1])..=q[1].max(r[1])).contains(&p[1])
+        };
+        return within(b[0], a) || within(b[1], a) || within(a[0], b) || within(a[1], b);
+    }
+    o1 != o2 && o3 != o4
+}
+
+/// Every ring simple and no two rings meet: all pairs of segments but neighbours.
+fn assert_rings_apart(name: &str, polygons: &[Polygon]) {
+    let rings: Vec<&[Point]> = polygons.iter().flat_map(Polygon::rings).collect();
+    let segments: Vec<(usize, usize, [Point; 2])> = rings
+        .iter()
+        .enumerate()
+        .flat_map(|(k, r)| (0..r.len()).map(move |i| (k, i, [r[i], r[(i + 1) % r.len()]])))
+        .collect();
+    for (x, &(k, i, a)) in segments.iter().enumerate() {
+        for &(l, j, b) in &segments[x + 1..] {
+            let n = rings[k].len();
+            let adjacent = k == l && ((i + 1) % n == j || (j + 1) % n == i);
+            assert!(
+                adjacent || !segments_meet(a, b),
+                "{name}: ring {k} segment {i} meets ring {l} segment {j}"
+            );
+        }
+    }
+}
+
+#[test]
+fn smoothing_keeps_rings_apart_and_does_not_lower_the_iou() {
+    let shape = truth();
+    for (name, image) in cases() {
+        let traced = score_region(&shape, &outline(&image));
+        let smooth = image
+            .outline(&ImageOptions::default().with_smooth(2))
+            .unwrap()
+            .0;
+        let score = score_region(&shape, &smooth);
+        report(&format!("{name}, smoothed twice"), &score);
+        assert!(score.topology_right(), "{name}: {score:?}");
+        assert!(
+            score.iou >= traced.iou,
+            "{name}: IoU {} < {} traced",
+            score.iou,
+            traced.iou
+        );
+        assert_rings_apart(name, &smooth);
+    }
+}
+
+#[test]
+fn the_command_smooths_and_simplifies_the_outline() {
+    let (_, image) = cases().swap_remove(3); // noise
+    let traced = default_command("noise", &image);
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("image-shapes");
+    let (png, json) = (dir.join("noise.png"), dir.join("noise-clean.json"));
+    let geojson = dir.join("noise-clean.geojson");
+    let out = outliner(&[
+        "alpha",
+        png.to_str().unwrap(),
+        "--smooth",
+        "2",
+        "--simplify",
+        "0.25",
+        "-o",
+        json.to_str().unwrap(),
+        "-o",
+        geojson.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["parameters"]["smooth"], 2);
+    let polygons = v["polygons"].as_array().unwrap();
+    assert_eq!(polygons.len(), traced.len());
+    let vertices = |p: &serde_json::Value| {
+        p["exterior"].as_array().unwrap().len()
+            + p["holes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|h| h.as_array().unwrap().len())
+                .sum::<usize>()
+    };
+    let kept: usize = polygons.iter().map(vertices).sum();
+    let before: usize = traced
+        .iter()
+        .flat_map(Polygon::rings)
+        .map(<[Point]>::len)
+        .sum();
+    assert!(kept < before, "{kept} vertices simplified, {before} traced");
+    // The GeoJSON holds the same simplified polygons, apart and right.
+    let text = std::fs::read_to_string(&geojson).unwrap();
+    let g: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let coordinates = g["features"][0]["geometry"]["coordinates"]
+        .as_array()
+        .unwrap();
+    let simple: Vec<Polygon> = coordinates
+        .iter()
+        .map(|rings| {
+            let ring = |r: &serde_json::Value| {
+                let mut r: Vec<Point> = serde_json::from_value(r.clone()).unwrap();
+                r.pop();
+                r
+            };
+            let rings = rings.as_array().unwrap();
+            Polygon {
+                exterior: ring(&rings[0]),
+                holes: rings[1..].iter().map(ring).collect(),
+            }
+        })
+        .collect();
+    let ring_sizes: usize = simple
+        .iter()
+        .flat_map(Polygon::rings)
+        .map(<[Point]>::len)
+        .sum();
+    assert_eq!(ring_sizes, kept);
+    assert!(score_region(&truth(), &simple).topology_right());
+    assert_rings_apart("noise, smoothed and simplified", &simple);
+}

@@ -167,7 +167,7 @@ impl Method for Alpha<'_> {
                 hole: self.args.hole_threshold.unwrap_or(0.0),
                 region: self.args.region_threshold.unwrap_or(0.0),
             };
-            return outline::solve(job, "alpha", thresholds);
+            return outline::solve(job, "alpha", thresholds, self.args.run.simplify);
         }
         let t = job.triangulation()?;
         let mut times = Vec::new();
@@ -204,6 +204,7 @@ impl Method for Alpha<'_> {
                 .geometry
                 .then(|| geometry(t, &shape, &polygons, &out)),
             summary: summary(&out, &shape, self.args.optimal),
+            simplified: false,
             output: out,
             times,
         })

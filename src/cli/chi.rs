@@ -168,6 +168,7 @@ impl Method for Chi {
         });
         Ok(Solution {
             summary: summary(&out, &self.options, shape.as_ref()),
+            simplified: false,
             output: out,
             times,
             picture,

@@ -85,6 +85,7 @@ impl Method for Curves<'_> {
         };
         Ok(Solution {
             summary: summary(self.name(), &out, &result),
+            simplified: false,
             output: out,
             times,
             picture,

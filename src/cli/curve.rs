@@ -107,6 +107,7 @@ impl PipelineMethod for CurveCommand {
         ));
         Ok(Solution {
             summary: line,
+            simplified: false,
             output: out,
             times,
             picture,

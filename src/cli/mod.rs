@@ -216,6 +216,12 @@ pub struct RunArgs {
     #[arg(long, value_name = "MODE", help_heading = "Image input")]
     pub pixels: Option<outliner::io::raster::PixelMode>,
 
+    /// Images, with --pixels outline: smooth the traced outline by N rounds of corner
+    /// cutting (Chaikin's), each cut checked with exact predicates so that every ring stays
+    /// simple, apart from the others and nested as traced.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=10), help_heading = "Image input")]
+    pub smooth: Option<u32>,
+
     /// Images, with --pixels fill: keep every N-th pixel in x and y.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..), help_heading = "Image input")]
     pub stride: Option<u64>,

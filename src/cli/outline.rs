@@ -9,7 +9,8 @@ use super::error::CliError;
 use super::geometry::Geometry;
 use super::pipeline::{Job, Solution, ms};
 use super::report::{plural, short};
-use outliner::geometry::Polygon;
+use outliner::geometry::simplify::simplify_polygons;
+use outliner::geometry::{Point, Polygon};
 use outliner::io::json::{self, Input, Output};
 use outliner::io::raster::ImageRead;
 use outliner::render::Scene;
@@ -32,10 +33,15 @@ pub struct Thresholds {
 ///
 /// # Errors
 /// A usage error when the input is not an image read with `--pixels outline`.
+///
+/// With `simplify`, the polygons are simplified by that tolerance
+/// ([`simplify_polygons`]: every ring valid and apart from the others) before they are
+/// counted, drawn and written, and the solution says so.
 pub fn solve(
     job: &Job<'_>,
     command: &'static str,
     thresholds: Thresholds,
+    simplify: Option<f64>,
 ) -> Result<Solution, CliError> {
     let Some((image, outline)) = job
         .points
@@ -48,7 +54,12 @@ pub fn solve(
         )));
     };
     let clock = Instant::now();
-    let (polygons, indexed) = keep(outline, thresholds);
+    let (mut polygons, mut indexed) = keep(outline, thresholds);
+    if let Some(tolerance) = simplify {
+        let simple = simplify_polygons(&polygons, tolerance)?;
+        indexed = reindex(&polygons, &indexed, &simple);
+        polygons = simple;
+    }
     let times = vec![("outline", ms(clock))];
     let n = job.points.points.len();
     let mut out = Output {
@@ -88,6 +99,7 @@ pub fn solve(
         output: out,
         times,
         summary,
+        simplified: simplify.is_some(),
     })
 }
 
@@ -130,6 +142,49 @@ fn keep(outline: &[Polygon], thresholds: Thresholds) -> (Vec<Polygon>, Vec<json:
     (kept, indexed)
 }
 
+/// The indices of `simple`'s vertices, a subsequence of each ring of `polygons` (from
+/// any vertex on, in order) whose vertices have the indices `indexed`.
+fn reindex(
+    polygons: &[Polygon],
+    indexed: &[json::Polygon],
+    simple: &[Polygon],
+) -> Vec<json::Polygon> {
+    let ring = |points: &[Point], indices: &[usize], kept: &[Point]| -> Vec<usize> {
+        let n = points.len();
+        let Some(start) = kept
+            .first()
+            .and_then(|first| points.iter().position(|p| p == first))
+        else {
+            return Vec::new();
+        };
+        let mut at = start;
+        let mut out = Vec::with_capacity(kept.len());
+        for p in kept {
+            while at < start + n && points[at % n] != *p {
+                at += 1;
+            }
+            out.push(indices[at % n]);
+            at += 1;
+        }
+        out
+    };
+    polygons
+        .iter()
+        .zip(indexed)
+        .zip(simple)
+        .map(|((polygon, index), simple)| json::Polygon {
+            exterior: ring(&polygon.exterior, &index.exterior, &simple.exterior),
+            holes: polygon
+                .holes
+                .iter()
+                .zip(&index.holes)
+                .zip(&simple.holes)
+                .map(|((hole, index), kept)| ring(hole, index, kept))
+                .collect(),
+        })
+        .collect()
+}
+
 fn parameters(out: &mut Output, image: &ImageRead, thresholds: Thresholds) {
     let reading = &image.reading;
     let mut add = |name: &str, value: serde_json::Value| {
@@ -140,6 +195,9 @@ fn parameters(out: &mut Output, image: &ImageRead, thresholds: Thresholds) {
     add("level", reading.level.into());
     add("foreground", reading.side().into());
     add("foreground_by_border", reading.by_border.into());
+    if image.smooth > 0 {
+        add("smooth", image.smooth.into());
+    }
     if thresholds.hole > 0.0 {
         add("hole_threshold", thresholds.hole.into());
     }

@@ -121,6 +121,10 @@ pub struct Solution {
     /// The summary line without the time at its end, starting with the command's name
     /// (`"alpha: 120 points (120 unique), …"`).
     pub summary: String,
+    /// Whether the method simplified its result by `--simplify` itself (the image outline
+    /// does, so that its picture and numbers are of the simplified polygons): the
+    /// pipeline then does not simplify `geometry` again.
+    pub simplified: bool,
 }
 
 /// Milliseconds since `clock`.
@@ -292,7 +296,7 @@ impl Step<'_> {
         }
         let mut summary = solution.summary;
         let mut geometry = solution.geometry;
-        if let Some(tolerance) = self.args.simplify {
+        if let Some(tolerance) = self.args.simplify.filter(|_| !solution.simplified) {
             // In the solve step's coordinates: metres for longitude/latitude input.
             geometry = geometry.map(|g| g.simplified(tolerance)).transpose()?;
         }

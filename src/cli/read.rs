@@ -82,6 +82,7 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
         ("--foreground", args.foreground.is_some()),
         ("--pixels", args.pixels.is_some()),
         ("--stride", args.stride.is_some()),
+        ("--smooth", args.smooth.is_some()),
     ];
     let misplaced = |options: &[(&str, bool)], applies: &str| {
         options.iter().find(|(_, given)| *given).map(|(name, _)| {
@@ -118,7 +119,13 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
             "{shown}: --stride applies to --pixels fill, not {pixels}"
         )));
     }
+    if args.smooth.is_some() && pixels != PixelMode::Outline {
+        return Err(CliError::Usage(format!(
+            "{shown}: --smooth applies to --pixels outline, not {pixels}"
+        )));
+    }
     let mut image = ImageOptions::default()
+        .with_smooth(args.smooth.unwrap_or(0))
         .with_max_points(budget.max())
         .with_threshold(args.threshold.unwrap_or_default())
         .with_foreground(if args.invert {

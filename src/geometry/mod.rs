@@ -15,6 +15,7 @@ mod point;
 pub mod polygon;
 mod predicates;
 pub mod simplify;
+pub mod smooth;
 
 pub use bbox::BoundingBox;
 pub use point::{Point, PointError, lexicographic, validate_points};

@@ -306,6 +306,10 @@ pub struct ImageOptions {
     /// The most points (or outline vertices, or pixels to decode) an image may give;
     /// counted before anything of that size is allocated.
     pub max_points: u64,
+    /// Rounds of topology-keeping corner cutting on the outline
+    /// ([`smooth_polygons`](crate::geometry::smooth::smooth_polygons)); 0 keeps it as
+    /// traced.
+    pub smooth: u32,
 }
 
 /// The default of [`ImageOptions::max_points`]: 10⁸.
@@ -319,6 +323,7 @@ impl Default for ImageOptions {
             pixels: PixelMode::Outline,
             stride: 1,
             max_points: DEFAULT_MAX_POINTS,
+            smooth: 0,
         }
     }
 }
@@ -351,6 +356,12 @@ impl ImageOptions {
     /// Sets the stride of [`PixelMode::Fill`].
     pub fn with_stride(mut self, stride: usize) -> ImageOptions {
         self.stride = stride;
+        self
+    }
+
+    /// Sets the rounds of outline smoothing.
+    pub fn with_smooth(mut self, rounds: u32) -> ImageOptions {
+        self.smooth = rounds;
         self
     }
 }
@@ -631,9 +642,13 @@ impl Luma {
     /// budget): marching squares at the level, sub-pixel vertices, polygons with holes,
     /// largest first ([`contour`]).
     ///
+    /// With `options.smooth` rounds, the outline is smoothed by corner cutting that keeps
+    /// every ring simple and apart from the others ([`crate::geometry::smooth`]).
+    ///
     /// # Errors
     /// [`ImageError::Empty`], [`ImageError::Size`], [`ImageError::TooManyPoints`] when the
-    /// outline has more vertices than `options.max_points`, [`ImageError::NoForeground`].
+    /// outline has more vertices than `options.max_points` (or could have, smoothed: twice
+    /// as many per round), [`ImageError::NoForeground`].
     ///
     /// # Example
     /// ```
@@ -670,7 +685,20 @@ impl Luma {
         if polygons.is_empty() {
             return Err(self.no_foreground(&reading));
         }
-        Ok((polygons, reading))
+        if options.smooth == 0 {
+            return Ok((polygons, reading));
+        }
+        let traced = outline_points_count(&polygons);
+        let count = crate::geometry::smooth::most_vertices_after(traced, options.smooth);
+        if count > options.max_points {
+            return Err(ImageError::TooManyPoints {
+                what: "its smoothed outline",
+                count,
+                max: options.max_points,
+            });
+        }
+        let smooth = crate::geometry::smooth::smooth_polygons(&polygons, options.smooth);
+        Ok((smooth, reading))
     }
 
     fn no_foreground(&self, reading: &Reading) -> ImageError {
@@ -827,6 +855,8 @@ pub struct ImageRead {
     pub reading: Reading,
     /// The outline's polygons, with [`PixelMode::Outline`].
     pub outline: Option<Vec<crate::geometry::Polygon>>,
+    /// The rounds of smoothing asked for the outline ([`ImageOptions::smooth`]).
+    pub smooth: u32,
 }
 
 impl Luma {
@@ -856,6 +886,7 @@ impl Luma {
                 height,
                 reading,
                 outline: None,
+                smooth: options.smooth,
             };
             return Ok((
                 outline_points(&polygons),
@@ -874,9 +905,19 @@ impl Luma {
                 height,
                 reading,
                 outline: None,
+                smooth: options.smooth,
             },
         ))
     }
+}
+
+/// How many vertices outline polygons have.
+fn outline_points_count(polygons: &[crate::geometry::Polygon]) -> u64 {
+    polygons
+        .iter()
+        .flat_map(|p| p.rings())
+        .map(|r| r.len() as u64)
+        .sum()
 }
 
 /// The vertices of outline polygons as points: polygon after polygon, each exterior then
