@@ -26,14 +26,15 @@
 //! ```
 //! use outliner::geometry::Polygon;
 //! use outliner::geometry::smooth::smooth_polygons;
-//! // A square with a square hole: one round cuts the eight corners.
+//! // A square with a square hole: the hole's four corners are cut; the exterior's are
+//! // not, as each corner's triangle holds vertices of the hole.
 //! let square = |lo: f64, hi: f64| vec![[lo, lo], [hi, lo], [hi, hi], [lo, hi]];
 //! let mut hole = square(3.0, 5.0);
 //! hole.reverse();
 //! let smooth = smooth_polygons(&[Polygon { exterior: square(0.0, 8.0), holes: vec![hole] }], 1);
-//! assert_eq!(smooth[0].exterior.len(), 8);
-//! assert_eq!(smooth[0].exterior[0], [0.0, 2.0]); // (0, 0) cut a quarter towards (0, 8)
+//! assert_eq!(smooth[0].exterior.len(), 4);
 //! assert_eq!(smooth[0].holes[0].len(), 8);
+//! assert_eq!(smooth[0].holes[0][0], [3.0, 4.5]); // (3, 5) cut a quarter towards (3, 3)
 //! ```
 
 use super::{Orientation, Point, Polygon, lexicographic, orientation};
