@@ -126,7 +126,7 @@ pub fn reconstruct(t: &Triangulation, method: Method) -> Result<CurveResult, Cru
 }
 
 /// Above this share of zigzag vertices along the strokes through them, samples count as
-/// noisy (see [`auto`]).
+/// noisy (see the automatic choice, [`Method::Auto`]).
 pub const NOISY: f64 = 0.2;
 
 /// Fitting needs at least this many nearest-neighbour spacings across the bounding box's
