@@ -89,12 +89,14 @@ def test_fit_accounts_for_every_point_and_denoises(rng):
 
 def test_auto_fits_noisy_samples_and_joins_clean_ones(rng):
     noisy = outliner.Triangulation(noisy_circle(rng)).curve()
-    assert noisy.method == "fit" and noisy.reason.endswith("noisy, fitted")
-    assert "noise level" in noisy.reason
+    assert noisy.method == "fit" and noisy.reason.endswith("noisy and broken, fitted")
+    assert "zigzag" in noisy.reason
+    # Clean samples: crust and strokes have as many defects (the stroke's two open ends),
+    # and a tie goes to the crust.
     clean = outliner.Triangulation(l_stroke()).curve("auto")
-    assert clean.method == "strokes" and clean.reason.endswith("joined as sampled")
+    assert clean.method == "crust" and clean.reason.endswith("joined as sampled")
     assert len(clean.edges) == 14
-    assert outliner.curve(l_stroke()).equals_exact(outliner.strokes(l_stroke()), 0)
+    assert outliner.curve(l_stroke()).equals_exact(outliner.crust(l_stroke()), 0)
 
 
 @pytest.mark.parametrize("method", ["crust", "nn-crust", "hnn-crust", "strokes", "fit", "auto"])
@@ -102,7 +104,7 @@ def test_every_method_by_name(method):
     points = np.vstack([circle(90, 2.0), circle(45, 0.7, (0.3, 0.1))])
     curves = outliner.Triangulation(points).curve(method)
     assert len(curves.curves) == 2 and all(closed for closed, _ in curves.curves)
-    assert curves.method == (method if method != "auto" else "strokes")
+    assert curves.method == (method if method != "auto" else "crust")
     assert len(curves.to_polygons().interiors) == 1
 
 
