@@ -157,10 +157,6 @@ impl Method for Alpha<'_> {
         "alpha"
     }
 
-    fn has_geometry(&self) -> bool {
-        true
-    }
-
     fn solve(&self, job: &Job<'_>) -> Result<Solution, CliError> {
         if self.outline {
             let thresholds = outline::Thresholds {

@@ -127,10 +127,6 @@ impl Method for Chi {
         "chi"
     }
 
-    fn has_geometry(&self) -> bool {
-        true
-    }
-
     fn solve(&self, job: &Job<'_>) -> Result<Solution, CliError> {
         let t = job.triangulation()?;
         let clock = Instant::now();

@@ -57,10 +57,6 @@ impl Method for Curves<'_> {
         }
     }
 
-    fn has_geometry(&self) -> bool {
-        true
-    }
-
     fn image_pixels(&self) -> PixelMode {
         PixelMode::Blobs
     }

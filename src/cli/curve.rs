@@ -61,10 +61,6 @@ impl PipelineMethod for CurveCommand {
         self.command
     }
 
-    fn has_geometry(&self) -> bool {
-        true
-    }
-
     fn solve(&self, job: &Job<'_>) -> Result<Solution, CliError> {
         let t = job.triangulation()?;
         let clock = Instant::now();

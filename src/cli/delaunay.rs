@@ -133,10 +133,6 @@ impl Method for Kind {
         }
     }
 
-    fn has_geometry(&self) -> bool {
-        true
-    }
-
     fn solve(&self, job: &Job<'_>) -> Result<Solution, CliError> {
         let t = job.triangulation()?;
         let mut solution = Solution::default();

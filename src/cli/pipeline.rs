@@ -16,7 +16,7 @@ use super::groups::{one_record_properties, split};
 use super::progress;
 use super::read::{input_name, read_input};
 use super::report::{format_ms, plural};
-use super::targets::{Delivery, Target, check_geometry_targets, deliver, targets};
+use super::targets::{Delivery, Target, deliver, targets};
 use outliner::delaunay::{Triangulation, TriangulationError};
 use outliner::geometry::{Point, PointError};
 use outliner::io::input::InputPoints;
@@ -32,10 +32,6 @@ use std::time::Instant;
 pub trait Method: Sync {
     /// The command's name, as in the JSON `command` key and the summary line.
     fn name(&self) -> &'static str;
-
-    /// Whether the result has polygons or curves, so that .geojson and .wkt can be
-    /// written (checked before any input is read).
-    fn has_geometry(&self) -> bool;
 
     /// The method's work on the input (`job.triangulation()` triangulates it once, on
     /// first use): the JSON result, the geometry, the picture and the summary, each as
@@ -142,7 +138,6 @@ pub fn ms(clock: Instant) -> f64 {
 /// every group's result.
 pub fn run(method: &dyn Method, args: &RunArgs, quiet: bool) -> Result<(), CliError> {
     let targets = targets(&args.output, args.output_format, args.json)?;
-    check_geometry_targets(method.name(), &targets, method.has_geometry())?;
     let outputs: Vec<&Path> = targets.iter().map(Target::path).collect();
     check_outputs(&[args.input.as_path()], &outputs)?;
     let (read, format) = read_input(args, method.image_pixels())?;

@@ -106,19 +106,6 @@ impl Target {
     }
 }
 
-/// Refuses GIS outputs for a command whose result has no polygons or curves, before any
-/// work is done.
-pub fn check_geometry_targets(
-    command: &str,
-    targets: &[Target],
-    produces_geometry: bool,
-) -> Result<(), CliError> {
-    match targets.iter().find(|t| t.is_geometry()) {
-        Some(target) if !produces_geometry => Err(not_produced(command, target)),
-        _ => Ok(()),
-    }
-}
-
 fn not_produced(command: &str, target: &Target) -> CliError {
     CliError::OutputNotProduced {
         path: target.path.display().to_string(),
@@ -459,12 +446,6 @@ mod tests {
         assert_eq!(formats, [Format::Csv, Format::Obj]);
         let gis = targets(&["a.geojson".into(), "b.WKT".into()], None, false).unwrap();
         assert!(gis.iter().all(Target::is_geometry));
-        let err = check_geometry_targets("delaunay", &gis, false).unwrap_err();
-        assert!(
-            err.to_string().contains("delaunay produces no polygons"),
-            "{err}"
-        );
-        assert!(check_geometry_targets("hull", &gis, true).is_ok());
         let err = targets(&["a.bmp".into()], None, false)
             .unwrap_err()
             .to_string();
