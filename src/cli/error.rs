@@ -126,6 +126,14 @@ pub enum CliError {
         #[source]
         error: Box<CliError>,
     },
+    /// Some inputs of a batch failed (each was reported on its own line).
+    #[error("{} of {inputs} inputs failed: {}", failed.len(), failed.join(", "))]
+    Batch {
+        /// The inputs that failed, as given.
+        failed: Vec<String>,
+        /// How many inputs there were.
+        inputs: usize,
+    },
     /// Standard output could not be written.
     #[error("standard output: {0}")]
     Stdout(#[source] std::io::Error),

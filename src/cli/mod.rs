@@ -5,6 +5,7 @@
 
 mod alpha;
 mod atomic;
+mod batch;
 mod chi;
 mod crust;
 mod curve;
@@ -87,14 +88,28 @@ pub enum Command {
 }
 
 /// Options shared by the commands that read points.
-#[derive(Debug, Args)]
+#[derive(Debug, Clone, Args)]
 pub struct RunArgs {
     /// Input points: a path, or - for standard input. The format follows the extension:
     /// text (`x y` per line, comma or whitespace separated, '#' comments, a header line
     /// skipped; also for - and unknown extensions), .geojson/.json, .obj, .gltf/.glb (mesh
-    /// vertices or a cut), .png/.jpg (thresholded pixels).
+    /// vertices or a cut), .png/.jpg (thresholded pixels). A folder, or several inputs,
+    /// is batch mode (see --output-dir).
     #[arg(value_name = "INPUT")]
     pub input: PathBuf,
+
+    /// More inputs (files or folders): batch mode, which needs --output-dir.
+    #[arg(value_name = "INPUT", help_heading = "Batch")]
+    pub more_inputs: Vec<PathBuf>,
+
+    /// Batch mode: run every input (each file given, and the input files of each folder
+    /// given) on its own, in parallel, writing into DIR the -o names with {stem} replaced
+    /// by the input's name without extension (-o {stem}.geojson); two inputs with one stem
+    /// are refused. Each input's files are written as a run on it alone writes them. One
+    /// line per input; a failing input does not stop the others, and the run fails, naming
+    /// the inputs that failed, if any did.
+    #[arg(long, value_name = "DIR", help_heading = "Batch")]
+    pub output_dir: Option<PathBuf>,
 
     /// Write a result file; repeatable. The format follows the extension: .json, .png,
     /// .svg, .geojson, .wkt, .shp (with .shx, .dbf and a .prj when the CRS is known),

@@ -9,6 +9,7 @@
 
 use super::RunArgs;
 use super::atomic::check_outputs;
+use super::batch;
 use super::error::CliError;
 use super::geographic::{Projected, is_geographic};
 use super::geometry::{Geometry, round_point, rounded_output};
@@ -137,6 +138,9 @@ pub fn ms(clock: Instant) -> f64 {
 /// with `--group-by`, the method runs once per group (in parallel) and the outputs hold
 /// every group's result.
 pub fn run(method: &dyn Method, args: &RunArgs, quiet: bool) -> Result<(), CliError> {
+    if batch::is_batch(args) {
+        return batch::run(method, args, quiet);
+    }
     let targets = targets(&args.output, args.output_format, args.json)?;
     let outputs: Vec<&Path> = targets.iter().map(Target::path).collect();
     check_outputs(&[args.input.as_path()], &outputs)?;

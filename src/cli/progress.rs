@@ -22,6 +22,12 @@ pub fn init(quiet: bool) {
     QUIET.store(quiet, Ordering::Relaxed);
 }
 
+/// Turns the progress line off (warnings stay as `--quiet` says), for work that runs
+/// several inputs at once.
+pub fn hide_stages() {
+    ENABLED.store(false, Ordering::Relaxed);
+}
+
 /// Prints `outliner: warning: {message}` on standard error, unless `--quiet`.
 pub fn warn(message: &str) {
     if !QUIET.load(Ordering::Relaxed) {
