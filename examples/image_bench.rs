@@ -21,7 +21,10 @@
 //!
 //! The median of the runs is printed, with the ratio outliner / peer.
 
-use outliner::io::raster::{ImageOptions, decode};
+use outliner::io::{
+    budget::PointBudget,
+    raster::{ImageOptions, decode},
+};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
@@ -93,8 +96,11 @@ fn timed(command: &mut Command) -> Run {
 fn library(path: &Path) {
     let start = Instant::now();
     let bytes = std::fs::read(path).expect("the mask");
-    let luma = decode(&bytes, u64::MAX).expect("a PNG");
-    let (polygons, _) = luma.outline(&ImageOptions::default()).expect("an outline");
+    let budget = PointBudget::default();
+    let luma = decode(&bytes, budget).expect("a PNG");
+    let (polygons, _) = luma
+        .outline(&ImageOptions::default(), budget)
+        .expect("an outline");
     let ms = start.elapsed().as_secs_f64() * 1e3;
     let rings: usize = polygons.iter().map(|p| 1 + p.holes.len()).sum();
     println!("{ms:.3} {rings}");

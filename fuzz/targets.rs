@@ -80,8 +80,7 @@ fn options_for(format: InputFormat, bytes: &[u8]) -> InputOptions {
             .with_pixels(pixels)
             .with_foreground(foreground)
             .with_threshold(threshold)
-            .with_stride(1 + pick(6, 3))
-            .with_max_points(BUDGET);
+            .with_stride(1 + pick(6, 3));
         options = options.with_image(image);
     }
     if format.is_mesh() {

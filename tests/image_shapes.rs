@@ -12,6 +12,7 @@
 
 use image::ImageEncoder;
 use outliner::geometry::{Point, Polygon};
+use outliner::io::budget::PointBudget;
 use outliner::io::raster::{ImageOptions, Luma};
 use outliner::synth::score::{RegionScore, score_region};
 use rand::rngs::StdRng;
@@ -175,11 +176,14 @@ fn through_jpeg(image: &Luma, quality: u8) -> Luma {
             image::ExtendedColorType::L8,
         )
         .unwrap();
-    outliner::io::raster::decode(&bytes, u64::MAX).unwrap()
+    outliner::io::raster::decode(&bytes, PointBudget::default()).unwrap()
 }
 
 fn outline(image: &Luma) -> Vec<Polygon> {
-    image.outline(&ImageOptions::default()).unwrap().0
+    image
+        .outline(&ImageOptions::default(), PointBudget::default())
+        .unwrap()
+        .0
 }
 
 /// The polygons of `outliner alpha case.png -o case.geojson`: the default region command
@@ -406,7 +410,10 @@ fn crust_curves(
     pixels: outliner::io::raster::PixelMode,
 ) -> (usize, Vec<(bool, usize)>) {
     let points = image
-        .points(&ImageOptions::default().with_pixels(pixels))
+        .points(
+            &ImageOptions::default().with_pixels(pixels),
+            PointBudget::default(),
+        )
         .unwrap();
     let t = outliner::delaunay::Triangulation::new(&points).unwrap();
     let result = outliner::reconstruct::crust::crust(&t).unwrap();
@@ -478,7 +485,10 @@ fn smoothing_keeps_rings_apart_and_does_not_lower_the_iou() {
     for (name, image) in cases() {
         let traced = score_region(&shape, &outline(&image));
         let smooth = image
-            .outline(&ImageOptions::default().with_smooth(2))
+            .outline(
+                &ImageOptions::default().with_smooth(2),
+                PointBudget::default(),
+            )
             .unwrap()
             .0;
         let score = score_region(&shape, &smooth);

@@ -983,25 +983,59 @@ fn the_bundled_inputs_reconstruct() {
     assert_eq!(curves[0]["closed"], true);
 }
 
+/// An 8 × 8 grey JPEG whose frame header declares `width` × `height` instead: its
+/// few hundred bytes hold the header of a large image and the data of a small one.
+fn jpeg_declaring(width: u16, height: u16) -> Vec<u8> {
+    use image::ImageEncoder;
+    let mut bytes = Vec::new();
+    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut bytes, 90)
+        .write_image(&[128; 64], 8, 8, image::ExtendedColorType::L8)
+        .unwrap();
+    // The baseline frame header: FF C0, length, precision, height, width.
+    let sof = bytes.windows(2).position(|w| w == [0xFF, 0xC0]).unwrap();
+    bytes[sof + 5..sof + 7].copy_from_slice(&height.to_be_bytes());
+    bytes[sof + 7..sof + 9].copy_from_slice(&width.to_be_bytes());
+    bytes
+}
+
 #[test]
 fn image_bombs_are_refused_before_allocating() {
+    use outliner::io::budget::PointBudget;
     use outliner::io::raster::{ImageError, ImageOptions, Luma, PixelMode, decode};
-    // 20000² declared in a few dozen bytes: refused from the header, nothing decoded.
-    let err = decode(&png_header_only(20_000, 20_000), 100_000_000).unwrap_err();
-    assert_eq!(
-        err,
-        ImageError::TooLarge {
-            width: 20_000,
-            height: 20_000,
-            max: 100_000_000
-        }
-    );
+    // 20000² declared in a few dozen bytes: refused from the header, nothing decoded, with
+    // the point budget's error and message.
+    let budget = PointBudget::default();
     let dir = scratch("bombs");
-    let path = dir.join("huge.png");
-    std::fs::write(&path, png_header_only(20_000, 20_000)).unwrap();
-    let shown = path.display().to_string();
-    let cli = run_failing(&["alpha", &shown], &shown);
-    assert!(cli.contains("20000 × 20000 pixels"), "{cli}");
+    for (name, bytes) in [
+        ("huge.png", png_header_only(20_000, 20_000)),
+        ("huge.jpg", jpeg_declaring(20_000, 20_000)),
+    ] {
+        match decode(&bytes, budget) {
+            Err(ImageError::Budget(over)) => {
+                assert_eq!((over.count, over.max), (400_000_000, 100_000_000), "{name}");
+            }
+            other => panic!("{name}: {other:?}"),
+        }
+        let path = dir.join(name);
+        std::fs::write(&path, &bytes).unwrap();
+        let shown = path.display().to_string();
+        let cli = run_failing(&["alpha", &shown], &shown);
+        assert!(
+            cli.contains(&format!(
+                "{shown}: the image's 20000 × 20000 pixels: 400000000 points is more than the point budget of 100000000;"
+            )) && cli.contains("crop the input")
+                && cli.contains("--max-points N"),
+            "{cli}"
+        );
+        // A budget below the pixels refuses smaller images too.
+        let cli = run_failing(&["alpha", &shown, "--max-points", "399999999"], &shown);
+        assert!(cli.contains("point budget of 399999999"), "{cli}");
+    }
+    // Within a raised budget the PNG's header is read on, and its missing pixels are the
+    // error.
+    let shown = dir.join("huge.png").display().to_string();
+    let cli = run_failing(&["alpha", &shown, "--max-points", "400000000"], &shown);
+    assert!(cli.contains("not a readable image"), "{cli}");
     // A checkerboard: every pixel is on the boundary and the outline has about two
     // vertices per pixel; both are counted against the budget before anything is built.
     let board = Luma::new(
@@ -1012,19 +1046,24 @@ fn image_bombs_are_refused_before_allocating() {
             .collect(),
     );
     for (pixels, what, at_least) in [
-        (PixelMode::Outline, "its outline", 200_000),
-        (PixelMode::Boundary, "its boundary pixels", 60_000),
-        (PixelMode::Fill, "its foreground pixels", 60_000),
+        (PixelMode::Outline, "the outline", 200_000),
+        (PixelMode::Boundary, "the boundary pixels", 60_000),
+        (PixelMode::Fill, "the foreground pixels", 60_000),
     ] {
-        let options = ImageOptions::default()
-            .with_pixels(pixels)
-            .with_max_points(at_least - 1);
-        match board.points(&options) {
-            Err(ImageError::TooManyPoints { what: w, count, .. }) => {
-                assert_eq!(w, what);
-                assert!(count >= at_least, "{what}: {count}");
+        let options = ImageOptions::default().with_pixels(pixels);
+        match board.points(&options, PointBudget::new(at_least - 1)) {
+            Err(ImageError::Budget(over)) => {
+                assert_eq!(over.input, what);
+                assert!(over.count >= at_least, "{what}: {}", over.count);
             }
             other => panic!("{what}: {other:?}"),
+        }
+        let smooth = ImageOptions::default().with_smooth(1);
+        if pixels == PixelMode::Outline {
+            match board.outline(&smooth, PointBudget::new(at_least * 2 - 1)) {
+                Err(ImageError::Budget(over)) => assert_eq!(over.input, "the smoothed outline"),
+                other => panic!("smoothed: {other:?}"),
+            }
         }
     }
 }

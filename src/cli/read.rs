@@ -126,7 +126,6 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
     }
     let mut image = ImageOptions::default()
         .with_smooth(args.smooth.unwrap_or(0))
-        .with_max_points(budget.max())
         .with_threshold(args.threshold.unwrap_or_default())
         .with_foreground(if args.invert {
             Foreground::Dark

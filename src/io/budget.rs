@@ -108,7 +108,9 @@ impl PointBudget {
     "{input}: {count} points is more than the point budget of {max}; read fewer with --stride N or crop the input, or raise the budget with --max-points N"
 )]
 pub struct BudgetError {
-    /// The path, or `<stdin>`.
+    /// What would give the points: the input's path or `<stdin>`, or a part of an input
+    /// a reader counts on its own (`the outline` of an image, `the image's 20000 × 20000
+    /// pixels`), which its reader's error puts after the input's name.
     pub input: String,
     /// How many points the input would give (at least).
     pub count: u64,

@@ -1117,9 +1117,8 @@ fn read_image(
         error,
     };
     // The budget bounds the pixels decoded and every count of points.
-    let options = &options.with_max_points(options.max_points.min(budget.max()));
-    let luma = super::raster::decode(bytes, options.max_points).map_err(image_error)?;
-    let (points, read) = luma.read(options).map_err(image_error)?;
+    let luma = super::raster::decode(bytes, budget).map_err(image_error)?;
+    let (points, read) = luma.read(options, budget).map_err(image_error)?;
     let reading = &read.reading;
     let mut warnings = Vec::new();
     if reading.border_foreground > 0.5 {

@@ -23,8 +23,9 @@
 //!   a long thin one (a dash) points along its centre line ([`strokes`]); for dotted,
 //!   dashed or stippled outlines.
 //!
-//! Every count (points, outline vertices, pixels to decode) is checked against
-//! [`ImageOptions::max_points`] before it is allocated.
+//! Every count (pixels to decode, points, outline vertices) is checked against the input's
+//! point budget ([`PointBudget`], the one every reader has) before it is allocated; an
+//! image over it is [`ImageError::Budget`], with the budget's message.
 //!
 //! **Coordinates are y-up:** pixel (column, row), row 0 at the top, becomes the point
 //! `(column, height − 1 − row)`, so the picture is the right way up in the plane; the
@@ -32,7 +33,7 @@
 //! left to right); blobs in the order of their first pixel in that order.
 //!
 //! ```
-//! use outliner::io::raster::{ImageOptions, Luma, PixelMode};
+//! use outliner::io::{budget::PointBudget, raster::{ImageOptions, Luma, PixelMode}};
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! // A 5 × 4 image, dark, with a bright 3 × 2 rectangle whose top-left pixel is (1, 1).
 //! let mut image = Luma::new(5, 4, vec![10; 20]);
@@ -40,11 +41,12 @@
 //!     image.pixels[row * 5 + col] = 240;
 //! }
 //! let boundary = ImageOptions::default().with_pixels(PixelMode::Boundary);
-//! let points = image.points(&boundary)?; // Otsu, boundary pixels
+//! let budget = PointBudget::default();
+//! let points = image.points(&boundary, budget)?; // Otsu, boundary pixels
 //! assert_eq!(points.len(), 6); // every pixel of a 3 × 2 block touches the background
 //! assert_eq!(points[0], [1.0, 2.0]); // pixel (1, 1) is the point (1, 4 − 1 − 1)
 //!
-//! let blob = image.points(&ImageOptions::default().with_pixels(PixelMode::Blobs))?;
+//! let blob = image.points(&ImageOptions::default().with_pixels(PixelMode::Blobs), budget)?;
 //! assert_eq!(blob, [[2.0, 1.5]]);
 //! # Ok(())
 //! # }
@@ -54,6 +56,7 @@ pub mod contour;
 pub mod strokes;
 
 use crate::geometry::Point;
+use crate::io::budget::{BudgetError, PointBudget};
 use std::fmt;
 use std::str::FromStr;
 
@@ -281,7 +284,8 @@ impl FromStr for PixelMode {
 }
 
 /// How an image becomes points; `Default` is Otsu, the foreground chosen by the border,
-/// the outline's vertices, stride 1, at most [`DEFAULT_MAX_POINTS`] points.
+/// the outline's vertices, stride 1, no smoothing. How many points an image may give is
+/// the point budget passed beside the options ([`Luma::points`]).
 ///
 /// ```
 /// use outliner::io::raster::{Foreground, ImageOptions, PixelMode, Threshold};
@@ -289,8 +293,7 @@ impl FromStr for PixelMode {
 ///     .with_threshold(Threshold::Value(100.0))
 ///     .with_foreground(Foreground::Dark)
 ///     .with_pixels(PixelMode::Fill)
-///     .with_stride(4)
-///     .with_max_points(1_000_000);
+///     .with_stride(4);
 /// assert_eq!(options.stride, 4);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -303,17 +306,11 @@ pub struct ImageOptions {
     pub pixels: PixelMode,
     /// For [`PixelMode::Fill`]: keep every `stride`-th pixel in x and y (at least 1).
     pub stride: usize,
-    /// The most points (or outline vertices, or pixels to decode) an image may give;
-    /// counted before anything of that size is allocated.
-    pub max_points: u64,
     /// Rounds of topology-keeping corner cutting on the outline
     /// ([`smooth_polygons`](crate::geometry::smooth::smooth_polygons)); 0 keeps it as
     /// traced.
     pub smooth: u32,
 }
-
-/// The default of [`ImageOptions::max_points`]: 10⁸.
-pub const DEFAULT_MAX_POINTS: u64 = super::budget::DEFAULT_MAX_POINTS;
 
 impl Default for ImageOptions {
     fn default() -> ImageOptions {
@@ -322,7 +319,6 @@ impl Default for ImageOptions {
             foreground: Foreground::Auto,
             pixels: PixelMode::Outline,
             stride: 1,
-            max_points: DEFAULT_MAX_POINTS,
             smooth: 0,
         }
     }
@@ -338,12 +334,6 @@ impl ImageOptions {
     /// Sets which side is the foreground.
     pub fn with_foreground(mut self, foreground: Foreground) -> ImageOptions {
         self.foreground = foreground;
-        self
-    }
-
-    /// Sets the most points an image may give.
-    pub fn with_max_points(mut self, max_points: u64) -> ImageOptions {
-        self.max_points = max_points;
         self
     }
 
@@ -370,7 +360,8 @@ impl ImageOptions {
 ///
 /// ```
 /// use outliner::io::raster::{ImageError, ImageOptions, Luma};
-/// let err = Luma::new(0, 0, vec![]).points(&ImageOptions::default()).unwrap_err();
+/// let budget = outliner::io::budget::PointBudget::default();
+/// let err = Luma::new(0, 0, vec![]).points(&ImageOptions::default(), budget).unwrap_err();
 /// assert_eq!(err, ImageError::Empty { width: 0, height: 0 });
 /// assert_eq!(err.to_string(), "the image is empty (0 × 0 pixels)");
 /// ```
@@ -429,30 +420,10 @@ pub enum ImageError {
         /// The mode.
         pixels: PixelMode,
     },
-    /// The image would give more points (or outline vertices) than allowed.
-    #[error(
-        "{what} would give {count} points, more than the point budget of {max}; use a coarser --stride with --pixels fill, crop or scale the image, or raise --max-points"
-    )]
-    TooManyPoints {
-        /// What would give them: `its boundary pixels`, `its outline`, ...
-        what: &'static str,
-        /// How many points.
-        count: u64,
-        /// The budget.
-        max: u64,
-    },
-    /// The image has more pixels than the point budget allows to decode.
-    #[error(
-        "the image is {width} × {height} pixels, more than the point budget of {max}; crop or scale it, or raise --max-points"
-    )]
-    TooLarge {
-        /// Its width.
-        width: u64,
-        /// Its height.
-        height: u64,
-        /// The budget.
-        max: u64,
-    },
+    /// The image's pixels, points or outline vertices are more than the point budget
+    /// allows (counted before they are allocated).
+    #[error(transparent)]
+    Budget(#[from] BudgetError),
 }
 
 /// Otsu's threshold of a 256-bin histogram: the `t` that maximizes the between-class
@@ -646,19 +617,19 @@ impl Luma {
     /// every ring simple and apart from the others ([`crate::geometry::smooth`]).
     ///
     /// # Errors
-    /// [`ImageError::Empty`], [`ImageError::Size`], [`ImageError::TooManyPoints`] when the
-    /// outline has more vertices than `options.max_points` (or could have, smoothed: twice
-    /// as many per round), [`ImageError::NoForeground`].
+    /// [`ImageError::Empty`], [`ImageError::Size`], [`ImageError::Budget`] when the
+    /// outline has more vertices than `budget` allows (or could have, smoothed: twice as
+    /// many per round), [`ImageError::NoForeground`].
     ///
     /// # Example
     /// ```
-    /// use outliner::io::raster::{ImageOptions, Luma};
+    /// use outliner::io::{budget::PointBudget, raster::{ImageOptions, Luma}};
     /// // A white page with a dark 3 × 3 square: the border makes the dark side the shape.
     /// let mut page = Luma::new(7, 7, vec![255; 49]);
     /// for row in 2..5 {
     ///     page.pixels[row * 7 + 2..row * 7 + 5].fill(0);
     /// }
-    /// let (polygons, reading) = page.outline(&ImageOptions::default())?;
+    /// let (polygons, reading) = page.outline(&ImageOptions::default(), PointBudget::default())?;
     /// assert!(!reading.bright && reading.by_border);
     /// assert_eq!(polygons.len(), 1);
     /// assert_eq!(polygons[0].area(), 9.0 - 4.0 * 0.125);
@@ -667,17 +638,12 @@ impl Luma {
     pub fn outline(
         &self,
         options: &ImageOptions,
+        budget: PointBudget,
     ) -> Result<(Vec<crate::geometry::Polygon>, Reading), ImageError> {
         let reading = self.reading(options)?;
-        let polygons = contour::trace(self, reading.level, reading.bright, options.max_points)
-            .map_err(|e| match e {
-                contour::ContourError::TooManyVertices { count, max } => {
-                    ImageError::TooManyPoints {
-                        what: "its outline",
-                        count,
-                        max,
-                    }
-                }
+        let polygons =
+            contour::trace(self, reading.level, reading.bright, budget).map_err(|e| match e {
+                contour::ContourError::Budget(over) => ImageError::Budget(over),
                 contour::ContourError::Shape { width, height, len } => {
                     ImageError::Size { width, height, len }
                 }
@@ -690,13 +656,7 @@ impl Luma {
         }
         let traced = outline_points_count(&polygons);
         let count = crate::geometry::smooth::most_vertices_after(traced, options.smooth);
-        if count > options.max_points {
-            return Err(ImageError::TooManyPoints {
-                what: "its smoothed outline",
-                count,
-                max: options.max_points,
-            });
-        }
+        budget.check("the smoothed outline", count)?;
         let smooth = crate::geometry::smooth::smooth_polygons(&polygons, options.smooth);
         Ok((smooth, reading))
     }
@@ -719,27 +679,36 @@ impl Luma {
     /// # Errors
     /// [`ImageError::Empty`], [`ImageError::Size`], [`ImageError::Stride`] (a stride of
     /// zero, or above one outside fill mode), [`ImageError::NoForeground`],
-    /// [`ImageError::TooManyPoints`] (counted before the points are allocated).
+    /// [`ImageError::Budget`] when the boundary or foreground pixels, or the outline's
+    /// vertices, are more than `budget` allows (counted before the points are allocated;
+    /// blobs give at most one point per foreground pixel).
     ///
     /// # Example
     /// ```
+    /// use outliner::io::budget::PointBudget;
     /// use outliner::io::raster::{Foreground, ImageError, ImageOptions, Luma, PixelMode};
     /// let ring = Luma::new(3, 3, vec![255, 255, 255, 255, 0, 255, 255, 255, 255]);
     /// let fill = ImageOptions::default()
     ///     .with_pixels(PixelMode::Fill)
     ///     .with_foreground(Foreground::Bright);
-    /// assert_eq!(ring.points(&fill).unwrap().len(), 8);
-    /// let strided = ring.points(&fill.with_stride(2)).unwrap();
+    /// let budget = PointBudget::default();
+    /// assert_eq!(ring.points(&fill, budget).unwrap().len(), 8);
+    /// let strided = ring.points(&fill.with_stride(2), budget).unwrap();
     /// assert_eq!(strided, [[0.0, 2.0], [2.0, 2.0], [0.0, 0.0], [2.0, 0.0]]);
     /// let dark = Luma::new(2, 2, vec![7; 4]);
-    /// assert!(matches!(dark.points(&ImageOptions::default()), Err(ImageError::NoForeground { .. })));
-    /// let budget = fill.with_max_points(7);
-    /// assert!(matches!(ring.points(&budget), Err(ImageError::TooManyPoints { count: 8, .. })));
+    /// let none = dark.points(&ImageOptions::default(), budget);
+    /// assert!(matches!(none, Err(ImageError::NoForeground { .. })));
+    /// let over = ring.points(&fill, PointBudget::new(7)).unwrap_err();
+    /// assert!(over.to_string().starts_with("the foreground pixels: 8 points is more than the point budget of 7;"));
     /// ```
     ///
     /// # Complexity
     /// O(width × height).
-    pub fn points(&self, options: &ImageOptions) -> Result<Vec<Point>, ImageError> {
+    pub fn points(
+        &self,
+        options: &ImageOptions,
+        budget: PointBudget,
+    ) -> Result<Vec<Point>, ImageError> {
         if options.stride == 0 || (options.stride > 1 && options.pixels != PixelMode::Fill) {
             return Err(ImageError::Stride {
                 stride: options.stride,
@@ -766,33 +735,26 @@ impl Luma {
                 .step_by(options.stride)
                 .flat_map(move |row| (0..w).step_by(options.stride).map(move |col| (col, row)))
         };
-        let within = |what: &'static str, count: usize| {
-            let count = count as u64;
-            if count > options.max_points {
-                return Err(ImageError::TooManyPoints {
-                    what,
-                    count,
-                    max: options.max_points,
-                });
-            }
-            Ok(count as usize)
+        let within = |what: &str, count: usize| {
+            budget.check_len(what, count)?;
+            Ok::<_, ImageError>(count)
         };
         let points = match options.pixels {
             PixelMode::Boundary => {
                 let all = || lattice().filter(|&(c, r)| on_boundary(c, r));
-                let mut points = Vec::with_capacity(within("its boundary pixels", all().count())?);
+                let mut points = Vec::with_capacity(within("the boundary pixels", all().count())?);
                 points.extend(all().map(|(c, r)| point(c, r)));
                 points
             }
             PixelMode::Fill => {
                 let all = || lattice().filter(|&(c, r)| at(c, r));
                 let mut points =
-                    Vec::with_capacity(within("its foreground pixels", all().count())?);
+                    Vec::with_capacity(within("the foreground pixels", all().count())?);
                 points.extend(all().map(|(c, r)| point(c, r)));
                 points
             }
             PixelMode::Blobs => blobs(&mask, w, h),
-            PixelMode::Outline => outline_points(&self.outline(options)?.0),
+            PixelMode::Outline => outline_points(&self.outline(options, budget)?.0),
         };
         if points.is_empty() && mask.iter().any(|&m| m) {
             return Err(ImageError::StrideMisses {
@@ -868,19 +830,23 @@ impl Luma {
     ///
     /// # Example
     /// ```
-    /// use outliner::io::raster::{ImageOptions, Luma};
+    /// use outliner::io::{budget::PointBudget, raster::{ImageOptions, Luma}};
     /// let mut page = Luma::new(4, 4, vec![255; 16]);
     /// page.pixels[5] = 0;
-    /// let (points, read) = page.read(&ImageOptions::default())?;
+    /// let (points, read) = page.read(&ImageOptions::default(), PointBudget::default())?;
     /// assert_eq!(points.len(), 4); // the diamond around the dark pixel
     /// assert_eq!(read.outline.unwrap().len(), 1);
     /// assert!(read.reading.by_border && !read.reading.bright);
     /// # Ok::<(), outliner::io::raster::ImageError>(())
     /// ```
-    pub fn read(&self, options: &ImageOptions) -> Result<(Vec<Point>, ImageRead), ImageError> {
+    pub fn read(
+        &self,
+        options: &ImageOptions,
+        budget: PointBudget,
+    ) -> Result<(Vec<Point>, ImageRead), ImageError> {
         let (width, height) = (self.width, self.height);
         if options.pixels == PixelMode::Outline {
-            let (polygons, reading) = self.outline(options)?;
+            let (polygons, reading) = self.outline(options, budget)?;
             let read = ImageRead {
                 width,
                 height,
@@ -896,7 +862,7 @@ impl Luma {
                 },
             ));
         }
-        let points = self.points(options)?;
+        let points = self.points(options, budget)?;
         let reading = self.reading(options)?;
         Ok((
             points,
@@ -992,23 +958,24 @@ fn blobs(mask: &[bool], w: usize, h: usize) -> Vec<Point> {
 const MAX_DASH_PIXELS: usize = 1 << 20;
 
 /// Decodes a PNG or JPEG image (the format is recognized from the bytes) into luma,
-/// refusing from its header alone an image of more than `max_pixels` pixels.
+/// refusing from its header alone an image of more pixels than `budget` allows (each pixel
+/// can be a point), before anything of its size is allocated.
 /// Colour is converted with the Rec. 709 luma weights (the `image` crate's); an image with
 /// an alpha channel that is not fully opaque uses the alpha instead (opaque = 255), so a
 /// cut-out shape on a transparent ground is the foreground whatever its colour.
 ///
 /// # Errors
 /// [`ImageError::Decode`] for bytes that are not a PNG or JPEG image, or a truncated one;
-/// [`ImageError::TooLarge`].
+/// [`ImageError::Budget`] for an image of more pixels than the budget.
 ///
 /// # Example
 /// ```
-/// use outliner::io::raster::{decode, ImageError};
-/// let err = decode(b"GIF89a not really", 1000).unwrap_err();
+/// use outliner::io::{budget::PointBudget, raster::{decode, ImageError}};
+/// let err = decode(b"GIF89a not really", PointBudget::default()).unwrap_err();
 /// assert!(matches!(err, ImageError::Decode(_)));
 /// ```
 #[cfg(feature = "raster")]
-pub fn decode(bytes: &[u8], max_pixels: u64) -> Result<Luma, ImageError> {
+pub fn decode(bytes: &[u8], budget: PointBudget) -> Result<Luma, ImageError> {
     let decode_error = |e: image::ImageError| ImageError::Decode(e.to_string());
     let reader = || {
         image::ImageReader::new(std::io::Cursor::new(bytes))
@@ -1016,14 +983,10 @@ pub fn decode(bytes: &[u8], max_pixels: u64) -> Result<Luma, ImageError> {
             .map_err(|e| ImageError::Decode(e.to_string()))
     };
     let (width, height) = reader()?.into_dimensions().map_err(decode_error)?;
-    let pixels = u64::from(width) * u64::from(height);
-    if pixels > max_pixels {
-        return Err(ImageError::TooLarge {
-            width: u64::from(width),
-            height: u64::from(height),
-            max: max_pixels,
-        });
-    }
+    budget.check(
+        &format!("the image's {width} × {height} pixels"),
+        u64::from(width) * u64::from(height),
+    )?;
     let image = reader()?.decode().map_err(decode_error)?;
     let (width, height) = (image.width() as usize, image.height() as usize);
     let pixels = if image.color().has_alpha() {
@@ -1042,6 +1005,8 @@ pub fn decode(bytes: &[u8], max_pixels: u64) -> Result<Luma, ImageError> {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+
+    const ALL: PointBudget = PointBudget::new(u64::MAX);
 
     /// A `w × h` image drawn by `f(col, row)`.
     pub(crate) fn draw(w: usize, h: usize, f: impl Fn(usize, usize) -> u8) -> Luma {
@@ -1077,16 +1042,16 @@ pub(crate) mod tests {
             if square && !hole { 250 } else { 5 }
         });
         let boundary = ImageOptions::default().with_pixels(PixelMode::Boundary);
-        let points = image.points(&boundary).unwrap();
+        let points = image.points(&boundary, ALL).unwrap();
         // Outer ring: 9 × 4 − 4 = 32; the hole's 4-neighbours: 3 on each side, 12.
         assert_eq!(points.len(), 44);
         let fill = ImageOptions::default().with_pixels(PixelMode::Fill);
-        assert_eq!(image.points(&fill).unwrap().len(), 81 - 9);
+        assert_eq!(image.points(&fill, ALL).unwrap().len(), 81 - 9);
         // Inverted, the ground touches the border everywhere and the hole is a blob.
         let blobs = ImageOptions::default()
             .with_foreground(Foreground::Dark)
             .with_pixels(PixelMode::Blobs);
-        assert_eq!(image.points(&blobs).unwrap(), [[5.0, 5.0], [5.0, 5.0]]);
+        assert_eq!(image.points(&blobs, ALL).unwrap(), [[5.0, 5.0], [5.0, 5.0]]);
     }
 
     #[test]
@@ -1100,14 +1065,17 @@ pub(crate) mod tests {
             }
         });
         let options = ImageOptions::default().with_pixels(PixelMode::Blobs);
-        assert_eq!(image.points(&options).unwrap(), [[0.5, 1.5], [4.0, 1.0]]);
+        assert_eq!(
+            image.points(&options, ALL).unwrap(),
+            [[0.5, 1.5], [4.0, 1.0]]
+        );
     }
 
     #[test]
     fn errors() {
         let empty = Luma::new(0, 5, vec![]);
         assert_eq!(
-            empty.points(&ImageOptions::default()),
+            empty.points(&ImageOptions::default(), ALL),
             Err(ImageError::Empty {
                 width: 0,
                 height: 5
@@ -1115,7 +1083,7 @@ pub(crate) mod tests {
         );
         let short = Luma::new(2, 2, vec![0; 3]);
         assert!(matches!(
-            short.points(&ImageOptions::default()),
+            short.points(&ImageOptions::default(), ALL),
             Err(ImageError::Size { len: 3, .. })
         ));
         let image = Luma::new(2, 2, vec![0, 255, 0, 255]);
@@ -1124,19 +1092,22 @@ pub(crate) mod tests {
                 .with_stride(stride)
                 .with_pixels(pixels);
             assert!(matches!(
-                image.points(&options),
+                image.points(&options, ALL),
                 Err(ImageError::Stride { .. })
             ));
         }
         let lone = Luma::new(3, 3, vec![0, 0, 0, 0, 255, 0, 0, 0, 0]);
         let fill = ImageOptions::default().with_pixels(PixelMode::Fill);
         assert_eq!(
-            lone.points(&fill.with_stride(2)),
+            lone.points(&fill.with_stride(2), ALL),
             Err(ImageError::StrideMisses { stride: 2 })
         );
-        assert_eq!(lone.points(&fill).unwrap(), [[1.0, 1.0]]);
+        assert_eq!(lone.points(&fill, ALL).unwrap(), [[1.0, 1.0]]);
         let err = image
-            .points(&ImageOptions::default().with_threshold(Threshold::Value(255.0)))
+            .points(
+                &ImageOptions::default().with_threshold(Threshold::Value(255.0)),
+                ALL,
+            )
             .unwrap_err();
         assert_eq!(
             err.to_string(),

@@ -219,17 +219,35 @@ impl Scene {
     }
 
     /// The view box for `points`: their bounds padded by [`Scene::PADDING`] of the larger
-    /// side (a unit box around a single point).
+    /// side (a box a thousandth of their magnitude, at least 10⁻³, around a single point),
+    /// less where the finite doubles end.
+    ///
+    /// ```
+    /// use outliner::render::Scene;
+    /// let b = Scene::padded_bounds(&[[-1.7e308, 0.0], [1.7e308, 1.0]]).unwrap();
+    /// assert!(b.min[0] < -1.7e308 && b.max[0] > 1.7e308); // padded,
+    /// assert!(b.min[0].is_finite() && b.max[0].is_finite()); // not infinite
+    /// ```
     pub fn padded_bounds(points: &[Point]) -> Option<BoundingBox> {
         let b = BoundingBox::of(points)?;
-        let [w, h] = b.size();
-        let extent = w.max(h);
-        let extent = if extent > 0.0 {
-            extent
+        let [w, h] = half_size(&b);
+        let half_extent = w.max(h);
+        let largest = [b.min, b.max]
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        let pad = if half_extent > 0.0 {
+            half_extent * (2.0 * Self::PADDING)
         } else {
-            b.max[0].abs().max(b.max[1].abs()).max(1.0) * 1e-3
+            largest.max(1.0) * (1e-3 * Self::PADDING)
         };
-        Some(b.expanded(extent * Self::PADDING))
+        // The same on every side, as much as the doubles have room for.
+        let pad = pad.min(f64::MAX - largest);
+        let within = |v: f64| v.clamp(-f64::MAX, f64::MAX);
+        Some(BoundingBox {
+            min: [within(b.min[0] - pad), within(b.min[1] - pad)],
+            max: [within(b.max[0] + pad), within(b.max[1] + pad)],
+        })
     }
 
     /// The region shown: [`Scene::view`], or the padded bounds of every shape.
@@ -268,7 +286,7 @@ impl Scene {
     /// assert!(w > 500 && h == 300);
     /// ```
     pub fn image_size(&self, width: Option<u32>, height: Option<u32>) -> (u32, u32) {
-        let [w, h] = self.view_box().size();
+        let [w, h] = half_size(&self.view_box());
         let aspect = if w > 0.0 && h > 0.0 { h / w } else { 1.0 };
         let aspect = aspect.clamp(0.25, 4.0);
         let clamp = |v: f64| (v.round() as u32).clamp(1, MAX_SIZE);
@@ -461,11 +479,35 @@ fn hull_points(t: &Triangulation) -> Vec<Point> {
     t.hull().iter().map(|&v| t.point(v)).collect()
 }
 
+/// Half the width and height of `b`, which stay finite for every box of finite doubles
+/// (the whole width of one from −10³⁰⁸ to 10³⁰⁸ is not).
+fn half_size(b: &BoundingBox) -> [f64; 2] {
+    [
+        b.max[0] / 2.0 - b.min[0] / 2.0,
+        b.max[1] / 2.0 - b.min[1] / 2.0,
+    ]
+}
+
+/// `v` times 2^`k`, exactly unless the result leaves the doubles' range (`k` within
+/// ±2200), in two steps so that each factor is a double.
+fn times_power_of_two(v: f64, k: i32) -> f64 {
+    let half = k / 2;
+    v * 2f64.powi(half) * 2f64.powi(k - half)
+}
+
 /// The similarity that maps a view box onto an image: uniform scale, centred, with a
 /// margin, y flipped so that y points up in the image.
+///
+/// Coordinates are first multiplied by a power of two (exact) that brings the view's
+/// magnitude near 1, so that a view of any finite doubles — spreads of 10³⁰⁰ or 10⁻³⁰⁰,
+/// the whole range of the doubles — is drawn the same as its scaled copy near 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Fit {
+    /// The power of two data coordinates are multiplied by before the similarity.
+    shift: i32,
+    /// Pixels per unit of the shifted coordinates.
     scale: f64,
+    /// The view's centre, in shifted coordinates.
     center: Point,
     size: [f64; 2],
 }
@@ -488,6 +530,27 @@ impl Fit {
     pub fn new(view: BoundingBox, width: u32, height: u32) -> Fit {
         let size = [f64::from(width.max(1)), f64::from(height.max(1))];
         let margin = Self::MARGIN * size[0].min(size[1]);
+        let magnitude = [view.min, view.max]
+            .iter()
+            .flatten()
+            .map(|v| v.abs())
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max);
+        let shift = if magnitude > 0.0 {
+            -(magnitude.log2().floor() as i32)
+        } else {
+            0
+        };
+        let shifted = |p: Point| {
+            [
+                times_power_of_two(p[0], shift),
+                times_power_of_two(p[1], shift),
+            ]
+        };
+        let view = BoundingBox {
+            min: shifted(view.min),
+            max: shifted(view.max),
+        };
         let [w, h] = view.size();
         let inner = [
             (size[0] - 2.0 * margin).max(1.0),
@@ -504,23 +567,39 @@ impl Fit {
             (view.min[1] + view.max[1]) / 2.0,
         ];
         Fit {
+            shift,
             scale,
             center,
             size,
         }
     }
 
-    /// Pixel coordinates of a data point (x right, y down, origin top left).
+    /// Pixel coordinates of a data point (x right, y down, origin top left); far outside
+    /// the view they may be infinite.
+    ///
+    /// ```
+    /// use outliner::geometry::BoundingBox;
+    /// use outliner::render::Fit;
+    /// let huge = Fit::new(BoundingBox { min: [-1e308, -1e308], max: [1e308, 1e308] }, 100, 100);
+    /// assert_eq!(huge.map([0.0, 0.0]), [50.0, 50.0]);
+    /// let [x, y] = huge.map([1e308, -1e308]);
+    /// assert!(x > 90.0 && x <= 100.0 && y > 90.0 && y <= 100.0); // the lower right corner
+    /// ```
     pub fn map(&self, p: Point) -> [f64; 2] {
+        let [x, y] = [
+            times_power_of_two(p[0], self.shift),
+            times_power_of_two(p[1], self.shift),
+        ];
         [
-            self.size[0] / 2.0 + (p[0] - self.center[0]) * self.scale,
-            self.size[1] / 2.0 - (p[1] - self.center[1]) * self.scale,
+            self.size[0] / 2.0 + (x - self.center[0]) * self.scale,
+            self.size[1] / 2.0 - (y - self.center[1]) * self.scale,
         ]
     }
 
-    /// Pixels per data unit.
+    /// Pixels per data unit (infinite or zero when that is beyond the doubles, for views
+    /// of extreme size).
     pub fn scale(&self) -> f64 {
-        self.scale
+        times_power_of_two(self.scale, self.shift)
     }
 }
 

@@ -110,14 +110,15 @@ fn stroke(width: f64) -> Stroke {
     }
 }
 
-/// Pixel coordinates as f32; far-away points are clamped so paths stay finite.
+/// Pixel coordinates as f32; far-away points (infinitely far included) are clamped to
+/// their side so paths stay finite.
 fn px(fit: &Fit, p: [f64; 2]) -> (f32, f32) {
     let [x, y] = fit.map(p);
     let clamp = |v: f64| {
-        if v.is_finite() {
-            v.clamp(-1e7, 1e7) as f32
-        } else {
+        if v.is_nan() {
             0.0
+        } else {
+            v.clamp(-1e7, 1e7) as f32
         }
     };
     (clamp(x), clamp(y))
@@ -229,6 +230,7 @@ fn draw_layer(pixmap: &mut Pixmap, fit: &Fit, shapes: &Shapes, style: &Style) {
 mod tests {
     use super::*;
     use crate::delaunay::Triangulation;
+    use crate::geometry::Point;
 
     #[test]
     fn y_points_up() {
@@ -241,6 +243,96 @@ mod tests {
         let dark = |x: u32, y: u32| pixmap.pixel(x, y).unwrap().red() < 128;
         assert!((0..20).any(|y| dark(50, y)));
         assert!(!(80..100).any(|y| dark(50, y)));
+    }
+
+    /// Which pixels of `scene`, drawn at its own size, are not white.
+    fn inked(scene: &Scene) -> ((u32, u32), Vec<bool>) {
+        let (w, h) = scene.image_size(None, None);
+        let pixmap = render(scene, w, h).unwrap();
+        let ink = pixmap
+            .pixels()
+            .iter()
+            .map(|p| p.red() < 250 || p.blue() < 250);
+        ((w, h), ink.collect())
+    }
+
+    /// A filled, outlined polygon with a hole and dots at its vertices, all of `points`
+    /// times `s`, in the view of their padded bounds.
+    fn shape_scene(points: &[Point], s: f64) -> Scene {
+        let scaled: Vec<Point> = points.iter().map(|p| [p[0] * s, p[1] * s]).collect();
+        let mut scene = Scene::new();
+        scene.view = Scene::padded_bounds(&scaled);
+        let polygon = Polygon {
+            exterior: scaled[..3].to_vec(),
+            holes: vec![scaled[3..].to_vec()],
+        };
+        scene.push(
+            "shape",
+            Shapes::Polygons(vec![polygon]),
+            super::super::Style::SHAPE,
+        );
+        scene.add_points(&scaled);
+        scene
+    }
+
+    #[test]
+    fn extreme_coordinate_ranges_are_drawn_as_their_copy_near_one() {
+        // Coordinates in sixteenths, so that every power-of-two copy is exact.
+        let points = [
+            [-0.875, -0.625],
+            [0.9375, -0.8125],
+            [0.125, 0.875],
+            [0.0625, -0.25],
+            [0.25, -0.375],
+            [0.1875, 0.125],
+        ];
+        let (size, reference) = inked(&shape_scene(&points, 1.0));
+        let count = |ink: &[bool]| ink.iter().filter(|&&i| i).count();
+        assert!(count(&reference) > reference.len() / 10, "drawn");
+        assert!(count(&reference) < reference.len() / 2, "not all ink");
+        // Powers of two from spreads of 2⁻¹⁰⁶⁰ (subnormal vertices) to 2¹⁰²³ (the doubles'
+        // whole range): the same picture, to the pixel where the copy is exact.
+        for k in [-1060, -1000, -30, 30, 1000, 1023] {
+            let s = 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
+            let (got_size, got) = inked(&shape_scene(&points, s));
+            assert_eq!(got_size, size, "2^{k}");
+            let differ = got.iter().zip(&reference).filter(|(a, b)| a != b).count();
+            // The padding of a subnormal view is rounded: a pixel's worth at the edges.
+            let allowed = if k < -1022 { reference.len() / 100 } else { 0 };
+            assert!(differ <= allowed, "2^{k}: {differ} pixels differ");
+        }
+        // Decimal scales, spreads of 10³⁰⁰ and 10⁻³⁰⁰: the same picture but for rounding.
+        for s in [1e300, 1e-300, 1.7e308] {
+            let (got_size, got) = inked(&shape_scene(&points, s));
+            assert_eq!(got_size, size, "{s}");
+            let differ = got.iter().zip(&reference).filter(|(a, b)| a != b).count();
+            assert!(
+                differ < reference.len() / 200,
+                "{s}: {differ} pixels differ"
+            );
+        }
+    }
+
+    #[test]
+    fn a_single_point_and_equal_points_are_a_dot_in_the_middle() {
+        for at in [
+            [0.0, 0.0],
+            [3.0, 4.0],
+            [1e300, -1e300],
+            [1e-300, 2e-300],
+            [f64::MAX, -f64::MAX],
+        ] {
+            for copies in [1, 5] {
+                let mut scene = Scene::new();
+                scene.add_points(&vec![at; copies]);
+                let ((w, h), ink) = inked(&scene);
+                assert_eq!((w, h), (1024, 1024), "{at:?}");
+                let inked_at = |x: u32, y: u32| ink[(y * w + x) as usize];
+                assert!(inked_at(w / 2, h / 2), "{at:?}: the dot");
+                let count = ink.iter().filter(|&&i| i).count();
+                assert!((4..200).contains(&count), "{at:?}: {count} pixels inked");
+            }
+        }
     }
 
     #[test]

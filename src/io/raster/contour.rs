@@ -28,7 +28,7 @@
 //!
 //! # Example
 //! ```
-//! use outliner::io::raster::{Luma, contour::trace};
+//! use outliner::io::{budget::PointBudget, raster::{Luma, contour::trace}};
 //! // A 4 × 4 bright square with a dark 2 × 2 hole, on a dark 6 × 6 ground.
 //! let mut image = Luma::new(6, 6, vec![0; 36]);
 //! for row in 1..5 {
@@ -37,7 +37,7 @@
 //!         image.pixels[row * 6 + col] = if hole { 0 } else { 255 };
 //!     }
 //! }
-//! let polygons = trace(&image, 127.5, true, u64::MAX)?;
+//! let polygons = trace(&image, 127.5, true, PointBudget::default())?;
 //! assert_eq!(polygons.len(), 1);
 //! assert_eq!(polygons[0].holes.len(), 1);
 //! // The outline runs between the pixels: the exterior is the 4 × 4 square's pixel edges
@@ -50,25 +50,23 @@ use crate::geometry::{Orientation, Point, Polygon, orientation, polygon::signed_
 use std::cmp::Ordering;
 
 use super::Luma;
+use crate::io::budget::{BudgetError, PointBudget};
 
 /// Why an image could not be traced.
 ///
 /// ```
+/// use outliner::io::budget::PointBudget;
 /// use outliner::io::raster::{Luma, contour::{trace, ContourError}};
 /// let board = Luma::new(4, 4, (0..16).map(|i| if (i + i / 4) % 2 == 0 { 255 } else { 0 }).collect());
-/// let err = trace(&board, 127.5, true, 10).unwrap_err();
-/// assert_eq!(err, ContourError::TooManyVertices { count: 32, max: 10 });
+/// let err = trace(&board, 127.5, true, PointBudget::new(10)).unwrap_err();
+/// let ContourError::Budget(over) = err else { panic!() };
+/// assert_eq!((over.input.as_str(), over.count, over.max), ("the outline", 32, 10));
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ContourError {
-    /// The outline would have more vertices than allowed.
-    #[error("its outline has {count} vertices, more than the point budget of {max}")]
-    TooManyVertices {
-        /// How many vertices the outline has.
-        count: u64,
-        /// The most allowed.
-        max: u64,
-    },
+    /// The outline would have more vertices than the point budget allows.
+    #[error(transparent)]
+    Budget(#[from] BudgetError),
     /// The image has no pixels, or a pixel buffer that does not match its size.
     #[error("the image is {width} × {height} pixels with {len} values")]
     Shape {
@@ -91,14 +89,14 @@ const AT_LEVEL: f64 = 1.0 / 64.0;
 /// background either way).
 ///
 /// # Errors
-/// [`ContourError::TooManyVertices`] when the outline has more than `max_vertices`
-/// vertices (counted before they are allocated); [`ContourError::Shape`] for an image
+/// [`ContourError::Budget`] when the outline has more vertices than `budget` allows
+/// (counted before they are allocated); [`ContourError::Shape`] for an image
 /// without pixels or whose pixel buffer does not match its size.
 pub fn trace(
     image: &Luma,
     level: f64,
     bright: bool,
-    max_vertices: u64,
+    budget: PointBudget,
 ) -> Result<Vec<Polygon>, ContourError> {
     let (w, h) = (image.width, image.height);
     if w == 0 || h == 0 || w.checked_mul(h) != Some(image.pixels.len()) {
@@ -110,12 +108,7 @@ pub fn trace(
     }
     let field = Field::new(image, level, bright);
     let count = field.crossings();
-    if count > max_vertices {
-        return Err(ContourError::TooManyVertices {
-            count,
-            max: max_vertices,
-        });
-    }
+    budget.check("the outline", count)?;
     let links = field.link(usize::try_from(count).unwrap_or(usize::MAX));
     Ok(nest(links.rings()))
 }
@@ -388,10 +381,12 @@ mod tests {
     use super::*;
     use crate::io::raster::tests::draw;
 
+    const ALL: PointBudget = PointBudget::new(u64::MAX);
+
     #[test]
     fn single_pixel_is_a_diamond_around_its_centre() {
         let image = draw(3, 3, |c, r| if (c, r) == (1, 1) { 255 } else { 0 });
-        let polygons = trace(&image, 127.5, true, u64::MAX).unwrap();
+        let polygons = trace(&image, 127.5, true, ALL).unwrap();
         assert_eq!(polygons.len(), 1);
         let ring = &polygons[0].exterior;
         assert_eq!(ring.len(), 4);
@@ -401,7 +396,7 @@ mod tests {
             assert!((d - 0.5).abs() < 0.01, "{p:?}");
         }
         // Dark foreground: the ground is one region around a hole at the pixel.
-        let dark = trace(&image, 127.5, false, u64::MAX).unwrap();
+        let dark = trace(&image, 127.5, false, ALL).unwrap();
         assert_eq!(dark.len(), 1);
         assert_eq!(dark[0].holes.len(), 1);
         assert!(signed_area(&dark[0].holes[0]) < 0.0);
@@ -412,11 +407,11 @@ mod tests {
     #[test]
     fn whole_image_closes_at_the_border() {
         let image = draw(4, 3, |_, _| 200);
-        let polygons = trace(&image, 100.0, true, u64::MAX).unwrap();
+        let polygons = trace(&image, 100.0, true, ALL).unwrap();
         assert_eq!(polygons.len(), 1);
         assert_eq!(polygons[0].exterior.len(), 2 * (4 + 3));
         assert!((polygons[0].area() - (12.0 - 0.5)).abs() < 1e-12);
-        assert!(trace(&image, 200.0, true, u64::MAX).unwrap().is_empty());
+        assert!(trace(&image, 200.0, true, ALL).unwrap().is_empty());
     }
 
     #[test]
@@ -432,10 +427,10 @@ mod tests {
             })
         };
         // Two-valued: the mean is the level, background: two regions.
-        let apart = trace(&diagonal(255, 0), 127.5, true, u64::MAX).unwrap();
+        let apart = trace(&diagonal(255, 0), 127.5, true, ALL).unwrap();
         assert_eq!(apart.len(), 2);
         // Brighter foreground: the mean is above the level, one region.
-        let joined = trace(&diagonal(255, 60), 127.5, true, u64::MAX).unwrap();
+        let joined = trace(&diagonal(255, 60), 127.5, true, ALL).unwrap();
         assert_eq!(joined.len(), 1);
         assert!(joined[0].holes.is_empty());
     }
@@ -450,7 +445,7 @@ mod tests {
                 let coverage = (e - (c as f64 - 0.5)).clamp(0.0, 1.0);
                 (coverage * 255.0).round() as u8
             });
-            let polygons = trace(&image, 127.5, true, u64::MAX).unwrap();
+            let polygons = trace(&image, 127.5, true, ALL).unwrap();
             let right: Vec<f64> = polygons[0]
                 .exterior
                 .iter()
@@ -472,7 +467,7 @@ mod tests {
             let d = (c as i64 - 7).abs().max((r as i64 - 7).abs());
             if d % 4 == 3 || d % 4 == 2 { 255 } else { 0 }
         });
-        let polygons = trace(&image, 127.5, true, u64::MAX).unwrap();
+        let polygons = trace(&image, 127.5, true, ALL).unwrap();
         // d in {2, 3}: an annulus; {6, 7}: another; centre d ≤ 1 dark.
         assert_eq!(polygons.len(), 2);
         assert!(polygons.iter().all(|p| p.holes.len() == 1));
@@ -494,8 +489,8 @@ mod tests {
         assert_eq!(links.points.len() as u64, count);
         assert!(links.next.iter().all(|&n| n != NONE));
         assert!(matches!(
-            trace(&board, 127.5, true, count - 1),
-            Err(ContourError::TooManyVertices { .. })
+            trace(&board, 127.5, true, PointBudget::new(count - 1)),
+            Err(ContourError::Budget(BudgetError { count: c, .. })) if c == count
         ));
     }
 }
