@@ -7,7 +7,8 @@
 //!
 //! `cargo run --release --example fuzz --features raster,mesh,gis -- TARGET [SECONDS] [SEED]`
 //! (default ten minutes, seed 1); `fuzz/run.sh` runs every target. The kept corpus and
-//! crashes are replayed by `tests/fuzz_corpus.rs` in `cargo test`.
+//! crashes are replayed by `tests/fuzz_corpus.rs` in `cargo test`; `-- TARGET --replay
+//! FILE...` runs the target once on each file and prints how long it took.
 
 #[path = "../fuzz/mutate.rs"]
 mod mutate;
@@ -49,6 +50,15 @@ fn main() {
         );
         std::process::exit(2);
     };
+    if args.get(1).is_some_and(|a| a == "--replay") {
+        for file in &args[2..] {
+            let bytes = std::fs::read(file).expect("a file to replay");
+            let start = Instant::now();
+            targets::run(target, &bytes);
+            println!("{file}: {:.3} s", start.elapsed().as_secs_f64());
+        }
+        return;
+    }
     let seconds: u64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(600);
     let seed: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz");

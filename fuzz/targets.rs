@@ -9,7 +9,7 @@ use outliner::io::budget::PointBudget;
 use outliner::io::input::{self, InputFormat, InputOptions};
 use outliner::io::raster::{Foreground, ImageOptions, PixelMode, Threshold};
 use outliner::reconstruct::alpha::{AlphaFiltration, AlphaOptions};
-use outliner::reconstruct::{chi, crust, nn_crust};
+use outliner::reconstruct::{chi, curve};
 use outliner::synth::sample::{CurveSampling, sample_curves};
 
 /// The targets, by name: the folder of each one's corpus.
@@ -151,7 +151,17 @@ pub fn methods(points: &[[f64; 2]]) {
     }
     let _ = chi::chi_shape(&t, &chi::ChiOptions::default());
     let _ = chi::chi_shape(&t, &chi::ChiOptions::default().allow_holes(true));
-    let _ = crust::crust(&t);
-    let _ = nn_crust::nn_crust(&t);
-    let _ = t.voronoi();
+    for method in curve::Method::ALL {
+        let _ = curve::reconstruct(&t, method);
+    }
+    let voronoi = t.voronoi();
+    if let Some(bounds) = outliner::geometry::BoundingBox::of(points) {
+        for site in 0..points.len() {
+            let cell = voronoi.clipped_cell(outliner::delaunay::VertexId::from_index(site), bounds);
+            assert!(
+                cell.iter().flatten().all(|c| c.is_finite()),
+                "a Voronoi cell of {points:?} is not finite: {cell:?}"
+            );
+        }
+    }
 }

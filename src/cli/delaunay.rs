@@ -69,13 +69,21 @@ fn parse_bounds(text: &str) -> Result<BoundingBox, String> {
 
 /// The points' box enlarged by a tenth of its larger side on every side (by 1 when all
 /// points coincide), so that every cell reaches past its site.
+/// The box is computed from halves and kept within the doubles, so points spanning the
+/// whole range of a double get a finite box.
 fn default_bounds(points: &[Point]) -> Option<BoundingBox> {
     let b = BoundingBox::of(points)?;
-    let side = (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]);
-    let margin = if side > 0.0 { side / 10.0 } else { 1.0 };
+    let half = |axis: usize| b.max[axis] / 2.0 - b.min[axis] / 2.0;
+    let half_side = half(0).max(half(1));
+    let margin = if half_side > 0.0 {
+        half_side / 5.0
+    } else {
+        1.0
+    };
+    let within = |v: f64| v.clamp(-f64::MAX, f64::MAX);
     Some(BoundingBox {
-        min: [b.min[0] - margin, b.min[1] - margin],
-        max: [b.max[0] + margin, b.max[1] + margin],
+        min: [within(b.min[0] - margin), within(b.min[1] - margin)],
+        max: [within(b.max[0] + margin), within(b.max[1] + margin)],
     })
 }
 
@@ -137,7 +145,7 @@ impl Method for Kind {
         let t = job.triangulation()?;
         let mut solution = Solution::default();
         if job.want.output {
-            (solution.output, solution.times) = output(*self, t, job.want.lists);
+            (solution.output, solution.times) = output(*self, t, job.want.lists, job.input)?;
             solution.summary = summary(*self, &solution.output, t);
         }
         if job.want.picture {
@@ -179,7 +187,16 @@ impl Method for Kind {
 /// The JSON result of a command and the time of the Voronoi step; without `lists`, the
 /// triangulation's triangles and edges are left out (the summary line counts them on
 /// the triangulation itself).
-fn output(kind: Kind, t: &Triangulation, lists: bool) -> (Output, Vec<(&'static str, f64)>) {
+///
+/// # Errors
+/// A Voronoi vertex (a circumcenter) beyond the range of a double: its coordinates cannot
+/// be written.
+fn output(
+    kind: Kind,
+    t: &Triangulation,
+    lists: bool,
+    input: &str,
+) -> Result<(Output, Vec<(&'static str, f64)>), CliError> {
     let mut out = Output::new(kind.name(), t);
     let mut times = Vec::new();
     match kind {
@@ -188,6 +205,20 @@ fn output(kind: Kind, t: &Triangulation, lists: bool) -> (Output, Vec<(&'static 
         Kind::Voronoi { .. } => {
             let start = Instant::now();
             let voronoi = t.voronoi();
+            let far = voronoi
+                .vertices()
+                .iter()
+                .position(|v| !(v[0].is_finite() && v[1].is_finite()));
+            if let Some(k) = far {
+                let corners: Vec<usize> = t
+                    .triangles()
+                    .nth(k)
+                    .map(|c| c.iter().map(|v| v.index()).collect())
+                    .unwrap_or_default();
+                return Err(CliError::Usage(format!(
+                    "{input}: Voronoi vertex {k}, the circumcenter of points {corners:?}, lies beyond the range of a double; scale the coordinates down"
+                )));
+            }
             out = out
                 .with_triangles(t)
                 .with_edges(t)
@@ -204,7 +235,7 @@ fn output(kind: Kind, t: &Triangulation, lists: bool) -> (Output, Vec<(&'static 
             out.stats.perimeter = Some(perimeter);
         }
     }
-    (out, times)
+    Ok((out, times))
 }
 
 /// Area (shoelace) and perimeter of a ring; a chain (`closed == false`) has no area and
@@ -286,8 +317,8 @@ mod tests {
     fn a_summary_counts_without_lists() {
         let points = outliner::synth::clouds::uniform(200, 3);
         let t = Triangulation::new(&points).unwrap();
-        let (whole, _) = output(Kind::Delaunay, &t, true);
-        let (counted, _) = output(Kind::Delaunay, &t, false);
+        let (whole, _) = output(Kind::Delaunay, &t, true, "p.txt").unwrap();
+        let (counted, _) = output(Kind::Delaunay, &t, false, "p.txt").unwrap();
         assert_eq!(
             whole.triangles.as_ref().map(Vec::len),
             Some(t.triangle_count())
@@ -297,6 +328,27 @@ mod tests {
             summary(Kind::Delaunay, &whole, &t),
             summary(Kind::Delaunay, &counted, &t)
         );
+    }
+
+    /// Points spanning the whole range of a double get a finite box holding them (the
+    /// margin overflowed to infinity).
+    #[test]
+    fn the_default_box_is_finite_at_any_range() {
+        let m = f64::MAX;
+        for points in [
+            [[-m, -m], [m, m]],
+            [[-1e300, 0.0], [1e300, 5.0]],
+            [[0.0, 0.0], [0.0, 0.0]],
+        ] {
+            let b = default_bounds(&points).unwrap();
+            assert!(b.min.iter().chain(&b.max).all(|c| c.is_finite()), "{b:?}");
+            assert!(
+                b.min[0] <= points[0][0] && b.max[0] >= points[1][0],
+                "{b:?}"
+            );
+        }
+        let b = default_bounds(&[[0.0, 0.0], [10.0, 5.0]]).unwrap();
+        assert_eq!((b.min, b.max), ([-1.0, -1.0], [11.0, 6.0]));
     }
 
     #[test]

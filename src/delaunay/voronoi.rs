@@ -120,7 +120,13 @@ impl<'a> Voronoi<'a> {
         // `start` is the outgoing hull edge site → w and `h` the reversed incoming one.
         let outward = |from: VertexId, to: VertexId| {
             let (a, b) = (t.point(from), t.point(to));
-            [b[1] - a[1], a[0] - b[0]]
+            let ray = [b[1] - a[1], a[0] - b[0]];
+            if ray.iter().all(|c| c.is_finite()) {
+                ray
+            } else {
+                // A hull edge longer than the largest double: the same direction, halved.
+                [b[1] / 2.0 - a[1] / 2.0, a[0] / 2.0 - b[0] / 2.0]
+            }
         };
         let w = t.destination(start);
         let u = t.destination(h);
@@ -178,10 +184,21 @@ impl<'a> Voronoi<'a> {
 }
 
 /// Sutherland–Hodgman: the part of a convex polygon nearer to `s` than to `q`.
+///
+/// Computed from halves and a normal scaled by a power of two to a length near ½, so that
+/// nothing overflows for any finite coordinates (the box may span the whole range of a
+/// double) and the sides of points near the bisector do not underflow.
 fn clip_closer_to(polygon: &[Point], s: Point, q: Point) -> Vec<Point> {
-    let normal = [q[0] - s[0], q[1] - s[1]];
-    let mid = [(s[0] + q[0]) / 2.0, (s[1] + q[1]) / 2.0];
-    let side = |p: Point| (p[0] - mid[0]) * normal[0] + (p[1] - mid[1]) * normal[1];
+    let normal = [q[0] / 2.0 - s[0] / 2.0, q[1] / 2.0 - s[1] / 2.0];
+    let size = normal[0].abs().max(normal[1].abs());
+    if size == 0.0 {
+        return polygon.to_vec();
+    }
+    let normal = crate::geometry::circle::scaled(normal, -(size.log2().floor() as i32) - 2);
+    let mid = [s[0] / 2.0 + q[0] / 2.0, s[1] / 2.0 + q[1] / 2.0];
+    let side = |p: Point| {
+        (p[0] / 2.0 - mid[0] / 2.0) * normal[0] + (p[1] / 2.0 - mid[1] / 2.0) * normal[1]
+    };
     let mut out = Vec::with_capacity(polygon.len() + 1);
     for (i, &a) in polygon.iter().enumerate() {
         let b = polygon[(i + 1) % polygon.len()];
@@ -190,9 +207,79 @@ fn clip_closer_to(polygon: &[Point], s: Point, q: Point) -> Vec<Point> {
             out.push(a);
         }
         if (da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0) {
-            let f = da / (da - db);
-            out.push([a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]);
+            let f = (da / 2.0) / (da / 2.0 - db / 2.0);
+            out.push([a[0] * (1.0 - f) + b[0] * f, a[1] * (1.0 - f) + b[1] * f]);
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::delaunay::{Triangulation, VertexId};
+    use crate::geometry::BoundingBox;
+
+    /// Found by fuzzing and by the issue: at 10³⁰⁰ the bisectors' arithmetic overflowed and
+    /// the cells came out NaN. Every cell is finite, and at every scale the cells are the
+    /// unit cells scaled (to rounding).
+    #[test]
+    fn cells_at_every_scale_are_the_scaled_cells() {
+        let unit = [
+            [0.0, 0.0],
+            [1.0, 0.25],
+            [-0.5, 1.0],
+            [0.75, -1.0],
+            [0.25, 0.5],
+        ];
+        let cells = |k: i32| {
+            let points: Vec<_> = unit
+                .iter()
+                .map(|&p| crate::geometry::circle::scaled(p, k))
+                .collect();
+            let t = Triangulation::new(&points).unwrap();
+            let v = t.voronoi();
+            let big = crate::geometry::circle::scaled([1.75, 1.75], k);
+            let bounds = BoundingBox {
+                min: [-big[0], -big[1]],
+                max: big,
+            };
+            let circle = |p| crate::geometry::circle::scaled(p, -k);
+            (0..points.len())
+                .map(|i| {
+                    v.clipped_cell(VertexId::from_index(i), bounds)
+                        .into_iter()
+                        .map(circle)
+                        .collect()
+                })
+                .collect::<Vec<Vec<[f64; 2]>>>()
+        };
+        let want = cells(0);
+        for k in [-1000, -600, -300, 300, 600, 1000, 1023] {
+            let got = cells(k);
+            let near =
+                |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).abs() < 1e-9 && (p[1] - q[1]).abs() < 1e-9;
+            for (g, w) in got.iter().zip(&want) {
+                // The same ring, perhaps from another first vertex.
+                assert_eq!(g.len(), w.len(), "2^{k}: {g:?} against {w:?}");
+                let start = g.iter().position(|&p| near(p, w[0]));
+                let same =
+                    start.is_some_and(|s| (0..w.len()).all(|i| near(g[(s + i) % g.len()], w[i])));
+                assert!(same, "2^{k}: {g:?} against {w:?}");
+            }
+        }
+        // The widest box there is.
+        let m = f64::MAX;
+        let t = Triangulation::new(&[[-m, -m], [m, m], [m, -m], [0.0, 0.0]]).unwrap();
+        let bounds = BoundingBox {
+            min: [-m, -m],
+            max: [m, m],
+        };
+        for i in 0..4 {
+            let cell = t.voronoi().clipped_cell(VertexId::from_index(i), bounds);
+            assert!(
+                cell.len() >= 3 && cell.iter().flatten().all(|c| c.is_finite()),
+                "{cell:?}"
+            );
+        }
+    }
 }

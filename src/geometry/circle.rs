@@ -14,7 +14,7 @@ use super::{Point, lexicographic, orientation_determinant};
 /// distances could underflow or overflow, are first scaled by a power of two to distances near one (exact
 /// but for bits far below the result's own rounding), so the center is accurate whenever it
 /// is representable; it is infinite when it is not (or when the corners are more than
-/// `f64::MAX` apart). It is never used to decide anything.
+/// `f64::MAX` apart: it is computed from halves). It is never used to decide anything.
 ///
 /// # Example
 /// ```
@@ -26,23 +26,34 @@ use super::{Point, lexicographic, orientation_determinant};
 /// assert!((tiny[0] / 1e-300 - 1.0).abs() < 1e-12);
 /// let huge = circumcenter([0.0, 0.0], [2e300, 0.0], [0.0, 2e300]);
 /// assert!((huge[1] / 1e300 - 1.0).abs() < 1e-12);
+/// // Corners farther apart than the largest double, the center within range.
+/// let m = 1.7e308;
+/// let far = circumcenter([-m, m], [m, m], [0.0, 0.0]);
+/// assert!(far[0].abs() < 1e-12 * m && (far[1] / m - 1.0).abs() < 1e-12);
 /// ```
 pub fn circumcenter(a: Point, b: Point, c: Point) -> Point {
     let mut corners = [a, b, c];
     corners.sort_unstable_by(|p, q| lexicographic(*p, *q));
     let [a, b, c] = corners;
-    let spread = [b[0] - a[0], b[1] - a[1], c[0] - a[0], c[1] - a[1]]
-        .into_iter()
-        .fold(0.0, |m: f64, v| m.max(v.abs()));
-    if spread.is_finite() && spread > 0.0 && !(SCALE_FREE_MIN..=SCALE_FREE_MAX).contains(&spread) {
-        let k = -(spread.log2().floor() as i32);
+    // Half the corners' spread: halves never overflow, even from -f64::MAX to f64::MAX.
+    let half = |p: f64, q: f64| p / 2.0 - q / 2.0;
+    let spread = [
+        half(b[0], a[0]),
+        half(b[1], a[1]),
+        half(c[0], a[0]),
+        half(c[1], a[1]),
+    ]
+    .into_iter()
+    .fold(0.0, |m: f64, v| m.max(v.abs()));
+    if spread > 0.0 && !(SCALE_FREE_MIN..=SCALE_FREE_MAX).contains(&spread) {
+        let k = -(spread.log2().floor() as i32) - 1;
         let center = center_of([a, b, c].map(|p| scaled(p, k)));
         return scaled(center, -k);
     }
     center_of([a, b, c])
 }
 
-/// Corner distances within which the products of three distances in [`center_of`]
+/// Half corner distances within which the products of three distances in [`center_of`]
 /// neither overflow nor underflow (2⁻³⁰⁰, 2³⁰⁰).
 const SCALE_FREE_MIN: f64 = f64::from_bits((1023 - 300) << 52);
 const SCALE_FREE_MAX: f64 = f64::from_bits((1023 + 300) << 52);
@@ -61,7 +72,7 @@ fn center_of([a, b, c]: [Point; 3]) -> Point {
 }
 
 /// `p · 2^k`, in two steps so that every factor is a double (|k| up to 2 · 1023).
-fn scaled(p: Point, k: i32) -> Point {
+pub(crate) fn scaled(p: Point, k: i32) -> Point {
     let (first, second) = (2f64.powi(k / 2), 2f64.powi(k - k / 2));
     p.map(|x| x * first * second)
 }
@@ -102,6 +113,23 @@ mod tests {
         }
     }
 
+    /// Corners whose differences overflow a double still give the center (was NaN).
+    #[test]
+    fn corners_farther_apart_than_the_largest_double() {
+        let (a, b, c) = ([-0.75, -1.0], [1.5, -0.5], [0.0, 1.75]);
+        let unit = circumcenter(a, b, c);
+        let s = |p: Point| scaled(p, 1023);
+        assert!(s(b)[0] - s(a)[0] == f64::INFINITY);
+        let back = scaled(circumcenter(s(a), s(b), s(c)), -1023);
+        for axis in 0..2 {
+            assert!(
+                (back[axis] - unit[axis]).abs() < 1e-12,
+                "{back:?} against {unit:?}"
+            );
+        }
+        assert!(circumradius(s(a), s(b), s(c)).is_finite());
+    }
+
     /// Scaled by any power of two whose scaling is exact, the center scales with it (to
     /// the precision of its own representation: a subnormal center keeps fewer bits).
     #[test]
@@ -109,7 +137,7 @@ mod tests {
         let (a, b, c) = ([0.25, 0.5], [3.0, 0.75], [1.0, 2.5]);
         let unit = circumcenter(a, b, c);
         for k in [
-            -1060, -1000, -600, -501, -302, -299, 0, 299, 302, 501, 900, 1000, 1020,
+            -1060, -1000, -600, -501, -302, -299, 0, 299, 302, 501, 900, 1000, 1020, 1021,
         ] {
             let s = |p: Point| scaled(p, k);
             let center = circumcenter(s(a), s(b), s(c));

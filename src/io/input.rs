@@ -902,7 +902,7 @@ fn read_format(
         InputFormat::Image => read_image(bytes, input, &options.image, options.budget),
         InputFormat::Wkt => read_wkt(bytes, input),
         InputFormat::Las => read_las(bytes, input, options),
-        InputFormat::Shapefile => read_shapefile(bytes, input, path),
+        InputFormat::Shapefile => read_shapefile(bytes, input, path, options.budget),
         InputFormat::FlatGeobuf => read_fgb(bytes, input),
     }
 }
@@ -953,10 +953,13 @@ fn read_shapefile(
     bytes: &[u8],
     input: &str,
     path: Option<&Path>,
+    budget: PointBudget,
 ) -> Result<InputPoints, InputError> {
-    let read = super::shapefile_read::read(bytes, path).map_err(|error| InputError::Shapefile {
-        input: input.to_owned(),
-        error,
+    let read = super::shapefile_read::read(bytes, path, budget).map_err(|error| {
+        InputError::Shapefile {
+            input: input.to_owned(),
+            error,
+        }
     })?;
     Ok(InputPoints {
         points: read.points,
@@ -1009,6 +1012,7 @@ fn read_shapefile(
     _bytes: &[u8],
     input: &str,
     _path: Option<&Path>,
+    _budget: PointBudget,
 ) -> Result<InputPoints, InputError> {
     Err(InputError::Disabled {
         input: input.to_owned(),

@@ -23,8 +23,11 @@ use super::crs::Crs;
 use crate::geometry::Point;
 use std::io::{Read, Seek};
 
-/// Points decoded per batch.
+/// Point records decoded per batch, at most.
 const BATCH: u64 = 1 << 16;
+
+/// Bytes of point records decoded per batch, at most (a record may be 64 KiB long).
+const BATCH_BYTES: u64 = 1 << 22;
 
 /// Points read from a LAS or LAZ file.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -53,6 +56,18 @@ pub enum LasError {
         #[source]
         error: las::Error,
     },
+    /// The header declares more point records than the file's bytes can hold.
+    #[error(
+        "header: {declared} point records of {record_len} bytes declared, but the file has only {bytes} bytes"
+    )]
+    Truncated {
+        /// The point records the header declares.
+        declared: u64,
+        /// The bytes of one record.
+        record_len: u64,
+        /// The file's length.
+        bytes: u64,
+    },
     /// A coordinate is not finite.
     #[error("point record {record}: coordinate is not a finite number")]
     NotFinite {
@@ -64,6 +79,8 @@ pub enum LasError {
 /// A LAS or LAZ file whose header has been read.
 pub struct LasFile {
     reader: las::Reader,
+    /// The file's length in bytes.
+    bytes: u64,
 }
 
 impl std::fmt::Debug for LasFile {
@@ -72,16 +89,33 @@ impl std::fmt::Debug for LasFile {
     }
 }
 
-/// Reads the header of a LAS or LAZ file.
+/// Reads the header of a LAS or LAZ file. The point records an uncompressed file declares
+/// must fit in its bytes, so a small file cannot claim billions of them.
 ///
 /// # Errors
-/// [`LasError::Las`] at `header` for bytes that are not LAS/LAZ.
-pub fn open<R: Read + Seek + Send + Sync + 'static>(source: R) -> Result<LasFile, LasError> {
-    let reader = las::Reader::new(source).map_err(|error| LasError::Las {
+/// [`LasError::Las`] at `header` for bytes that are not LAS/LAZ, [`LasError::Truncated`]
+/// for an uncompressed file shorter than its records.
+pub fn open<R: Read + Seek + Send + Sync + 'static>(mut source: R) -> Result<LasFile, LasError> {
+    let header_error = |error: las::Error| LasError::Las {
         at: "header".into(),
         error,
-    })?;
-    Ok(LasFile { reader })
+    };
+    let bytes = source
+        .seek(std::io::SeekFrom::End(0))
+        .and_then(|end| source.rewind().map(|()| end))
+        .map_err(|e| header_error(e.into()))?;
+    let reader = las::Reader::new(source).map_err(header_error)?;
+    let file = LasFile { reader, bytes };
+    let format = file.reader.header().point_format();
+    let record_len = u64::from(format.len());
+    if !format.is_compressed && file.total().saturating_mul(record_len) > bytes {
+        return Err(LasError::Truncated {
+            declared: file.total(),
+            record_len,
+            bytes,
+        });
+    }
+    Ok(file)
 }
 
 /// Reads the points of a LAS or LAZ file, keeping only `classes` when given
@@ -111,11 +145,11 @@ impl LasFile {
     pub fn read(mut self, classes: Option<&ClassSet>) -> Result<LasPoints, LasError> {
         let total = self.total();
         let crs = crs_of(self.reader.header());
-        // Reserve only what a file of this kind plausibly holds (a header may lie).
+        // Reserve only what the file's bytes can hold (a compressed header may lie).
         let reserve = if classes.is_some() {
             0
         } else {
-            usize::try_from(total.min(1 << 24)).unwrap_or(0)
+            usize::try_from(total.min(self.bytes).min(1 << 24)).unwrap_or(0)
         };
         let mut points = Vec::with_capacity(reserve);
         let mut records = Vec::with_capacity(reserve);
@@ -124,11 +158,13 @@ impl LasFile {
         let mut batch = las::PointDataBuilder::new()
             .for_header(self.reader.header())
             .build();
+        let record_len = u64::try_from(batch.record_len()).unwrap_or(u64::MAX).max(1);
+        let per_batch = (BATCH_BYTES / record_len).clamp(1, BATCH);
         let mut first: u64 = 0;
         while first < total {
             let n = self
                 .reader
-                .fill_points(BATCH.min(total - first), &mut batch)
+                .fill_points(per_batch.min(total - first), &mut batch)
                 .map_err(|error| LasError::Las {
                     at: format!("point record {first}"),
                     error,
@@ -290,6 +326,21 @@ mod tests {
         let err = read(Cursor::new(bytes[..cut].to_vec()), None).unwrap_err();
         assert!(err.to_string().starts_with("point record 0: "), "{err}");
         assert_eq!(open(Cursor::new(bytes)).unwrap().total(), 100);
+    }
+
+    #[test]
+    fn a_header_claiming_more_records_than_the_bytes_hold_is_refused() {
+        // Found by fuzzing: 750 bytes claiming 96 001 records of 30 KB took 2 GB and 5 s.
+        let mut bytes = write(&[([0.0, 0.0], 2); 3], None).unwrap();
+        // The LAS 1.4 point count (u64 at byte 247) and its legacy copy (u32 at 107).
+        bytes[247..255].copy_from_slice(&1_000_000_000u64.to_le_bytes());
+        bytes[107..111].copy_from_slice(&1_000_000_000u32.to_le_bytes());
+        let err = open(Cursor::new(bytes)).unwrap_err();
+        assert!(
+            err.to_string()
+                .starts_with("header: 1000000000 point records of 30 bytes declared"),
+            "{err}"
+        );
     }
 
     #[test]

@@ -5,9 +5,12 @@
 //! Every shape type gives its vertices (points, multipoints, polyline parts, polygon
 //! rings without their closing repeat, multipatches), in file order; null shapes give
 //! none. The `.dbf` and `.prj` are read from beside the `.shp` when there is a path; the
-//! `.dbf` must then have one record per shape.
+//! `.dbf` must then have one record per shape. Both must be regular files; the `.dbf`'s
+//! header is checked against the shapes and against its own length before anything is
+//! allocated for it, and the `.prj` is at most [`MAX_PRJ_BYTES`].
 //!
 //! ```
+//! use outliner::io::budget::PointBudget;
 //! use outliner::io::shapefile_read;
 //! use outliner::io::shapefile_write::{self, Shapes};
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -17,7 +20,7 @@
 //! let shapes = Shapes::Points(vec![[0.0, 0.0], [2.0, 1.0]]);
 //! shapefile_write::write(&path, &shapes, Some("PROJCS[\"x\"]"))?;
 //! let bytes = std::fs::read(&path)?;
-//! let read = shapefile_read::read(&bytes, Some(&path))?;
+//! let read = shapefile_read::read(&bytes, Some(&path), PointBudget::default())?;
 //! assert_eq!(read.points, [[0.0, 0.0], [2.0, 1.0]]);
 //! assert_eq!(read.attributes.value("id", 1), Some(serde_json::json!(1.0)));
 //! assert_eq!(read.crs.unwrap().to_string(), "PROJCS[\"x\"]");
@@ -27,14 +30,18 @@
 //! ```
 
 use super::attributes::{Attributes, Field, Values};
+use super::budget::PointBudget;
 use super::crs::Crs;
 use crate::geometry::Point;
 use serde_json::Value;
 use shapefile::Shape;
 use shapefile::dbase;
 use shapefile::record::traits::HasXY;
-use std::io::Cursor;
+use std::io::{Cursor, Read, Seek};
 use std::path::Path;
+
+/// The longest `.prj` read: a WKT definition is a few kilobytes.
+pub const MAX_PRJ_BYTES: u64 = 1 << 20;
 
 /// Points read from a shapefile.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -68,13 +75,13 @@ pub enum ShapefileError {
         message: String,
     },
     /// The `.prj` beside it could not be read.
-    #[error("{path}: {error}")]
+    #[error("{path}: {message}")]
     Projection {
         /// The `.prj`'s path.
         path: String,
-        /// What the operating system said.
-        #[source]
-        error: std::io::Error,
+        /// What was wrong (what the operating system said, or that it is no regular file
+        /// or too long).
+        message: String,
     },
     /// A coordinate is not finite.
     #[error("shape {shape}: coordinate is not a finite number")]
@@ -84,11 +91,16 @@ pub enum ShapefileError {
     },
 }
 
-/// Reads the `.shp` `bytes`; with `path` (the `.shp`'s), its `.dbf` and `.prj` too.
+/// Reads the `.shp` `bytes`; with `path` (the `.shp`'s), its `.dbf` and `.prj` too, the
+/// `.dbf` at most `budget`'s [`max_bytes`](PointBudget::max_bytes) long.
 ///
 /// # Errors
 /// A [`ShapefileError`] naming the shape, the `.dbf` record or the file that failed.
-pub fn read(bytes: &[u8], path: Option<&Path>) -> Result<ShapefilePoints, ShapefileError> {
+pub fn read(
+    bytes: &[u8],
+    path: Option<&Path>,
+    budget: PointBudget,
+) -> Result<ShapefilePoints, ShapefileError> {
     let mut reader =
         shapefile::ShapeReader::new(Cursor::new(bytes)).map_err(|error| ShapefileError::Shape {
             at: "header".into(),
@@ -115,7 +127,7 @@ pub fn read(bytes: &[u8], path: Option<&Path>) -> Result<ShapefilePoints, Shapef
         shapes = k + 1;
     }
     let (fields, crs) = match path {
-        Some(path) => (table(path, shapes)?, projection(path)?),
+        Some(path) => (table(path, shapes, budget)?, projection(path)?),
         None => (Vec::new(), None),
     };
     Ok(ShapefilePoints {
@@ -156,20 +168,86 @@ fn vertices(shape: &Shape, out: &mut Vec<Point>) {
     }
 }
 
+/// The file beside a shapefile at `path`, when it is there: a regular file (not a device
+/// or a pipe, which could be endless or block) of at most `max_bytes`.
+fn beside(path: &Path, max_bytes: u64) -> Result<Option<std::fs::File>, String> {
+    let metadata = match std::fs::metadata(path) {
+        Ok(metadata) => metadata,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(e.to_string()),
+    };
+    if !metadata.is_file() {
+        return Err("not a regular file".into());
+    }
+    if metadata.len() > max_bytes {
+        return Err(format!(
+            "{} bytes is longer than the {max_bytes} bytes allowed",
+            metadata.len()
+        ));
+    }
+    std::fs::File::open(path)
+        .map(Some)
+        .map_err(|e| e.to_string())
+}
+
+/// The `.dbf`'s record count, header length and record length (bytes 4–11 of its header).
+fn dbf_header(file: &mut std::fs::File) -> std::io::Result<(u64, u64, u64)> {
+    let mut header = [0u8; 12];
+    file.read_exact(&mut header)?;
+    let records = u32::from_le_bytes([header[4], header[5], header[6], header[7]]);
+    let header_len = u16::from_le_bytes([header[8], header[9]]);
+    let record_len = u16::from_le_bytes([header[10], header[11]]);
+    file.rewind()?;
+    Ok((records.into(), header_len.into(), record_len.into()))
+}
+
 /// The `.dbf` fields beside `path`, one value per shape; none when there is no `.dbf`.
-fn table(path: &Path, shapes: usize) -> Result<Vec<Field>, ShapefileError> {
+/// Its header must declare one record per shape, records its length holds, and fields of
+/// at least one byte, so what is allocated for it is bounded by its bytes.
+fn table(path: &Path, shapes: usize, budget: PointBudget) -> Result<Vec<Field>, ShapefileError> {
     let dbf = path.with_extension("dbf");
     let shown = dbf.display().to_string();
     let table_error = |message: String| ShapefileError::Table {
         path: shown.clone(),
         message,
     };
-    let file = match std::fs::File::open(&dbf) {
-        Ok(file) => std::io::BufReader::new(file),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(e) => return Err(table_error(e.to_string())),
+    let Some(mut file) = beside(&dbf, budget.max_bytes()).map_err(table_error)? else {
+        return Ok(Vec::new());
     };
+    let length = file
+        .metadata()
+        .map_err(|e| table_error(e.to_string()))?
+        .len();
+    let (records, header_len, record_len) =
+        dbf_header(&mut file).map_err(|e| table_error(format!("header: {e}")))?;
+    if records != shapes as u64 {
+        return Err(table_error(format!(
+            "{records} records for {shapes} shapes (one record per shape expected)"
+        )));
+    }
+    if header_len.saturating_add(records.saturating_mul(record_len)) > length {
+        return Err(table_error(format!(
+            "header: {records} records of {record_len} bytes after a {header_len}-byte header, but the file has only {length} bytes"
+        )));
+    }
+    let file = std::io::BufReader::new(file);
     let mut reader = dbase::Reader::new(file).map_err(|e| table_error(e.to_string()))?;
+    if let Some(empty) = reader.fields().iter().find(|f| f.length() == 0) {
+        return Err(table_error(format!(
+            "header: field \"{}\" has a length of 0 bytes",
+            super::echo::echo(empty.name())
+        )));
+    }
+    let record_bytes: u64 = 1 + reader
+        .fields()
+        .iter()
+        .map(|f| u64::from(f.length()))
+        .sum::<u64>();
+    if header_len.saturating_add(records.saturating_mul(record_bytes)) > length {
+        return Err(table_error(format!(
+            "header: {records} records of {record_bytes} bytes (its fields) after a {header_len}-byte header, but the file has only {length} bytes"
+        )));
+    }
     let names: Vec<String> = reader
         .fields()
         .iter()
@@ -225,15 +303,109 @@ fn json_of(value: &dbase::FieldValue) -> Value {
 /// The `.prj` beside `path` (its WKT), when there is one.
 fn projection(path: &Path) -> Result<Option<Crs>, ShapefileError> {
     let prj = path.with_extension("prj");
-    match std::fs::read(&prj) {
-        Ok(bytes) => {
-            let text = String::from_utf8_lossy(&bytes).trim().to_owned();
-            Ok((!text.is_empty()).then_some(Crs::Wkt(text)))
-        }
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(error) => Err(ShapefileError::Projection {
-            path: prj.display().to_string(),
-            error,
-        }),
+    let projection_error = |message: String| ShapefileError::Projection {
+        path: prj.display().to_string(),
+        message,
+    };
+    let Some(file) = beside(&prj, MAX_PRJ_BYTES).map_err(projection_error)? else {
+        return Ok(None);
+    };
+    let mut bytes = Vec::new();
+    file.take(MAX_PRJ_BYTES)
+        .read_to_end(&mut bytes)
+        .map_err(|e| projection_error(e.to_string()))?;
+    let text = String::from_utf8_lossy(&bytes).trim().to_owned();
+    Ok((!text.is_empty()).then_some(Crs::Wkt(text)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::shapefile_write::{self, Shapes};
+
+    /// A two-point shapefile in a fresh folder; the `.shp`'s path and bytes.
+    fn two_points(name: &str) -> (std::path::PathBuf, Vec<u8>) {
+        let dir = std::env::temp_dir().join(format!("outliner-shp-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("p.shp");
+        let shapes = Shapes::Points(vec![[0.0, 0.0], [2.0, 1.0]]);
+        shapefile_write::write(&path, &shapes, Some("GEOGCS[\"x\"]")).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        (path, bytes)
+    }
+
+    fn patched_dbf(path: &Path, at: usize, patch: &[u8]) {
+        let dbf = path.with_extension("dbf");
+        let mut bytes = std::fs::read(&dbf).unwrap();
+        bytes[at..at + patch.len()].copy_from_slice(patch);
+        std::fs::write(&dbf, bytes).unwrap();
+    }
+
+    fn error_of(path: &Path, bytes: &[u8]) -> String {
+        read(bytes, Some(path), PointBudget::default())
+            .unwrap_err()
+            .to_string()
+    }
+
+    #[test]
+    fn a_dbf_claiming_a_billion_records_is_refused_from_its_header() {
+        let (path, bytes) = two_points("billion");
+        patched_dbf(&path, 4, &1_000_000_000u32.to_le_bytes());
+        let err = error_of(&path, &bytes);
+        assert!(
+            err.ends_with("p.dbf: 1000000000 records for 2 shapes (one record per shape expected)"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn a_dbf_shorter_than_its_records_is_refused() {
+        let (path, bytes) = two_points("records");
+        patched_dbf(&path, 10, &u16::MAX.to_le_bytes());
+        let err = error_of(&path, &bytes);
+        assert!(
+            err.contains("p.dbf: header: 2 records of 65535 bytes"),
+            "{err}"
+        );
+        // The first field's length (byte 16 of its descriptor) beyond what the records hold.
+        let (path, bytes) = two_points("fields");
+        patched_dbf(&path, 32 + 16, &[255]);
+        let err = error_of(&path, &bytes);
+        assert!(err.contains("(its fields)"), "{err}");
+        let (path, bytes) = two_points("empty-field");
+        patched_dbf(&path, 32 + 16, &[0]);
+        let err = error_of(&path, &bytes);
+        assert!(err.contains("has a length of 0 bytes"), "{err}");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_dbf_or_prj_that_is_no_regular_file_is_refused() {
+        let (path, bytes) = two_points("device");
+        std::fs::remove_file(path.with_extension("dbf")).unwrap();
+        std::os::unix::fs::symlink("/dev/zero", path.with_extension("dbf")).unwrap();
+        let err = error_of(&path, &bytes);
+        assert!(err.ends_with("p.dbf: not a regular file"), "{err}");
+        std::fs::remove_file(path.with_extension("dbf")).unwrap();
+        std::fs::remove_file(path.with_extension("prj")).unwrap();
+        std::fs::create_dir(path.with_extension("prj")).unwrap();
+        let err = error_of(&path, &bytes);
+        assert!(err.ends_with("p.prj: not a regular file"), "{err}");
+    }
+
+    #[test]
+    fn a_prj_longer_than_any_definition_is_refused() {
+        let (path, bytes) = two_points("long-prj");
+        std::fs::write(path.with_extension("prj"), vec![b'x'; 2 << 20]).unwrap();
+        let err = error_of(&path, &bytes);
+        assert!(
+            err.ends_with("p.prj: 2097152 bytes is longer than the 1048576 bytes allowed"),
+            "{err}"
+        );
+        std::fs::write(path.with_extension("prj"), "PROJCS[\"y\"]").unwrap();
+        let read = read(&bytes, Some(&path), PointBudget::default()).unwrap();
+        assert_eq!(read.crs, Some(Crs::Wkt("PROJCS[\"y\"]".into())));
+        assert_eq!(read.points.len(), 2);
     }
 }

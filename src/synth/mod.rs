@@ -23,3 +23,4 @@ pub mod sample;
 pub mod score;
 pub mod shapes;
 pub mod svg;
+pub mod svg_path;

@@ -1,11 +1,11 @@
 //! Curves from SVG path data (`M`, `L`, `H`, `V`, `C`, `S`, `Q`, `T`, `A`, `Z`, absolute
-//! or relative), parsed by `svgtypes`; every `<path>` of a document becomes curves of a
+//! or relative), parsed by `svgtypes` (made absolute by [`svg_path`](super::svg_path)); every `<path>` of a document becomes curves of a
 //! [`Shape`].
 
 use super::curve::{Curve, Piece};
 use super::shapes::Shape;
+use super::svg_path::{Segment, segments};
 use crate::geometry::Point;
-use svgtypes::{SimplePathSegment, SimplifyingPathParser};
 
 /// Why SVG input could not be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -67,7 +67,7 @@ pub fn shape_from_svg(name: &str, text: &str) -> Result<Shape, SvgError> {
 
 /// The curves of one path's data, one per subpath with at least one non-degenerate piece.
 fn curves_from_path_data(d: &str) -> Result<Vec<Curve>, String> {
-    let flip = |x: f64, y: f64| [x, -y];
+    let flip = |p: Point| [p[0], -p[1]];
     let mut curves = Vec::new();
     let mut pieces: Vec<Piece> = Vec::new();
     let mut start: Point = [0.0, 0.0];
@@ -102,50 +102,31 @@ fn curves_from_path_data(d: &str) -> Result<Vec<Curve>, String> {
             curves.push(curve);
         }
     };
-    for segment in SimplifyingPathParser::from(d) {
-        let segment = segment.map_err(|e| e.to_string())?;
-        if !coordinates(&segment).iter().all(|c| c.is_finite()) {
+    for segment in segments(d)? {
+        if !segment.points().iter().flatten().all(|c| c.is_finite()) {
             return Err(format!(
                 "a coordinate is not a finite number in {segment:?}"
             ));
         }
         match segment {
-            SimplePathSegment::MoveTo { x, y } => {
+            Segment::MoveTo(p) => {
                 finish(&mut pieces, false, start, current);
-                start = flip(x, y);
+                start = flip(p);
                 current = start;
             }
-            SimplePathSegment::LineTo { x, y } => {
-                let to = flip(x, y);
+            Segment::LineTo(p) => {
+                let to = flip(p);
                 if to != current {
                     pieces.push(Piece::Line([current, to]));
                 }
                 current = to;
             }
-            SimplePathSegment::CurveTo {
-                x1,
-                y1,
-                x2,
-                y2,
-                x,
-                y,
-            } => {
-                let to = flip(x, y);
-                pieces.push(Piece::Cubic([current, flip(x1, y1), flip(x2, y2), to]));
+            Segment::CubicTo(c1, c2, p) => {
+                let to = flip(p);
+                pieces.push(Piece::Cubic([current, flip(c1), flip(c2), to]));
                 current = to;
             }
-            SimplePathSegment::Quadratic { x1, y1, x, y } => {
-                let (c, to) = (flip(x1, y1), flip(x, y));
-                let lerp = |p: Point, q: Point| {
-                    [
-                        p[0] + 2.0 / 3.0 * (q[0] - p[0]),
-                        p[1] + 2.0 / 3.0 * (q[1] - p[1]),
-                    ]
-                };
-                pieces.push(Piece::Cubic([current, lerp(current, c), lerp(to, c), to]));
-                current = to;
-            }
-            SimplePathSegment::ClosePath => {
+            Segment::ClosePath => {
                 finish(&mut pieces, true, start, current);
                 current = start;
             }
@@ -156,23 +137,6 @@ fn curves_from_path_data(d: &str) -> Result<Vec<Curve>, String> {
 }
 
 /// The directions in which a piece leaves its start and arrives at its end.
-/// The numbers of a segment.
-fn coordinates(segment: &SimplePathSegment) -> Vec<f64> {
-    match *segment {
-        SimplePathSegment::MoveTo { x, y } | SimplePathSegment::LineTo { x, y } => vec![x, y],
-        SimplePathSegment::CurveTo {
-            x1,
-            y1,
-            x2,
-            y2,
-            x,
-            y,
-        } => vec![x1, y1, x2, y2, x, y],
-        SimplePathSegment::Quadratic { x1, y1, x, y } => vec![x1, y1, x, y],
-        SimplePathSegment::ClosePath => Vec::new(),
-    }
-}
-
 fn end_tangents(piece: &Piece) -> (Point, Point) {
     let direction = |from: Point, candidates: &[Point]| {
         candidates
@@ -208,4 +172,20 @@ fn is_smooth(pieces: &[Piece], closed: bool) -> bool {
         let dot = arriving[0] * leaving[0] + arriving[1] * leaving[1];
         cross.atan2(dot).abs() < SMOOTH_JOIN
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Found by fuzzing: an arc of radius 10²⁹ took 8 s (10⁵ cubics, each removed from
+    /// the front of a buffer) and one of radius 10³⁰⁰ hung; 10¹² shows the growth.
+    #[test]
+    fn a_large_arc_is_a_few_pieces() {
+        let svg = r#"<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 A 1e12 1e12 0 1 1 0 2e12 A 1e12 1e12 0 1 1 0 0"/></svg>"#;
+        let shape = shape_from_svg("arc", svg).unwrap();
+        let pieces = shape.curves()[0].pieces().len();
+        assert!(pieces <= 4, "{pieces} pieces for a circle");
+        assert!(shape.curves()[0].is_closed());
+    }
 }
