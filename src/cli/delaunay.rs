@@ -184,6 +184,9 @@ impl Method for Kind {
     }
 }
 
+/// Named step times in milliseconds.
+type StepTimes = Vec<(&'static str, f64)>;
+
 /// The JSON result of a command and the time of the Voronoi step; without `lists`, the
 /// triangulation's triangles and edges are left out (the summary line counts them on
 /// the triangulation itself).
@@ -196,7 +199,7 @@ fn output(
     t: &Triangulation,
     lists: bool,
     input: &str,
-) -> Result<(Output, Vec<(&'static str, f64)>), CliError> {
+) -> Result<(Output, StepTimes), CliError> {
     let mut out = Output::new(kind.name(), t);
     let mut times = Vec::new();
     match kind {
