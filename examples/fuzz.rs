@@ -1,7 +1,7 @@
 //! A seeded mutation fuzzer for the readers and methods, on the stable toolchain (no
 //! cargo-fuzz): start from the corpus in `fuzz/corpus/TARGET/`, mutate it (bytes, or the
 //! format's structure: see `fuzz/mutate.rs`), run the target, and keep every input that panics in `fuzz/crashes/TARGET/` and
-//! every input that takes more than two seconds in `fuzz/slow/TARGET/`. The input being
+//! every input that takes more than two seconds of CPU time in `fuzz/slow/TARGET/`. The input being
 //! run is in `fuzz/last-TARGET`, for `fuzz/run.sh` to keep when the process dies (out of
 //! memory under its limit, or stopped as hung).
 //!
@@ -38,6 +38,24 @@ fn keep(dir: &Path, bytes: &[u8]) -> PathBuf {
     path
 }
 
+/// The CPU time this thread has used, in seconds (from `/proc/thread-self/stat`, in clock
+/// ticks of 10 ms), so that a run on a loaded machine is not taken for a slow input; the
+/// wall time where that file is missing.
+fn cpu_seconds(wall: Instant) -> f64 {
+    let ticks = std::fs::read_to_string("/proc/thread-self/stat")
+        .ok()
+        .and_then(|stat| {
+            // The fields after the command name in parentheses: utime and stime are the
+            // 12th and 13th of them.
+            let after = stat.rsplit_once(')')?.1;
+            let fields: Vec<&str> = after.split_whitespace().collect();
+            let user: f64 = fields.get(11)?.parse().ok()?;
+            let system: f64 = fields.get(12)?.parse().ok()?;
+            Some(user + system)
+        });
+    ticks.map_or_else(|| wall.elapsed().as_secs_f64(), |t| t / 100.0)
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(target) = args
@@ -54,8 +72,13 @@ fn main() {
         for file in &args[2..] {
             let bytes = std::fs::read(file).expect("a file to replay");
             let start = Instant::now();
+            let cpu_start = cpu_seconds(start);
             targets::run(target, &bytes);
-            println!("{file}: {:.3} s", start.elapsed().as_secs_f64());
+            let cpu = cpu_seconds(start) - cpu_start;
+            println!(
+                "{file}: {:.3} s ({cpu:.2} s of CPU)",
+                start.elapsed().as_secs_f64()
+            );
         }
         return;
     }
@@ -80,7 +103,9 @@ fn main() {
         // finds it here.
         std::fs::write(&last, &input).expect("the last input written");
         let start = Instant::now();
+        let cpu_start = cpu_seconds(start);
         let result = std::panic::catch_unwind(|| targets::run(target, &input));
+        let cpu = cpu_seconds(start) - cpu_start;
         runs += 1;
         if let Err(panic) = result {
             crashes += 1;
@@ -91,11 +116,11 @@ fn main() {
                 .unwrap_or_default();
             let path = keep(&root.join("crashes").join(target), &input);
             println!("crash: {} ({message})", path.display());
-        } else if start.elapsed() > Duration::from_secs(2) {
+        } else if cpu > 2.0 {
             slow += 1;
             let path = keep(&root.join("slow").join(target), &input);
             println!(
-                "slow ({:.1} s): {}",
+                "slow ({cpu:.1} s of CPU, {:.1} s wall): {}",
                 start.elapsed().as_secs_f64(),
                 path.display()
             );

@@ -4,8 +4,10 @@
 # priority, each under a 4 GiB memory limit.
 #   fuzz/run.sh [SECONDS [SEED [JOBS]]] [TARGET...]
 # Findings go to fuzz/crashes/TARGET/ and fuzz/slow/TARGET/ (an input that panics, takes
-# more than two seconds, aborts the process or hangs it past SECONDS + 60); the exit status
-# is non-zero if any target found one. Not part of `cargo test` (which replays the kept files).
+# more than two seconds of CPU time, aborts the process or hangs it past SECONDS + 60); the
+# exit status is non-zero if any target found one. Not part of `cargo test` (which replays
+# the kept files). Built with overflow checks (an overflow is a panic, as in the tests), in
+# its own target folder so the ordinary release build is not rebuilt.
 set -u
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
@@ -13,11 +15,12 @@ seed=${2:-1}
 jobs=${3:-1}
 shift $(($# < 3 ? $# : 3))
 targets=${*:-text geojson wkt obj gltf image las shapefile svg methods}
+export CARGO_TARGET_DIR=target/fuzz CARGO_PROFILE_RELEASE_OVERFLOW_CHECKS=true
 nice -n 19 cargo build --release --example fuzz --features raster,mesh,gis || exit 2
 one() {
     target=$1
     (ulimit -v 4194304; exec nice -n 19 timeout $((seconds + 60)) \
-        target/release/examples/fuzz "$target" "$seconds" "$seed")
+        target/fuzz/release/examples/fuzz "$target" "$seconds" "$seed")
     code=$?
     if [ "$code" -gt 1 ] && [ -f "fuzz/last-$target" ]; then
         mkdir -p "fuzz/crashes/$target"

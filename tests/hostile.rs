@@ -8,103 +8,20 @@
 use outliner::io::gltf_read;
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
+use std::process::{Command, Output};
 
-const BIN: &str = env!("CARGO_BIN_EXE_outliner");
-
-/// The address space each run may take (`ulimit -v`, in KiB): 1 GiB, far below what any
-/// of the bombs here would allocate unchecked.
-const MEMORY_KIB: u64 = 1 << 20;
-
-/// The longest a run may take before it counts as a hang.
-const TIME_LIMIT: Duration = Duration::from_secs(60);
-
-/// A fresh scratch directory for one case.
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("hostile-{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// Runs the binary in `dir` under the memory and time limits; fails the test on a hang, a
-/// panic or an allocation failure.
-fn run_in(dir: &Path, args: &[&str]) -> Output {
-    run_fed(dir, "exec", args)
-}
+#[path = "support/run.rs"]
+mod run;
+use run::{Feed, fails, run_in, scratch};
 
 /// As [`run_in`], with standard input fed by the shell command `feed` (`exec` for none).
 fn run_fed(dir: &Path, feed: &str, args: &[&str]) -> Output {
     let feed = if feed == "exec" {
-        "exec".to_owned()
+        Feed::Nothing
     } else {
-        format!("{feed} |")
+        Feed::Shell(feed)
     };
-    let mut child = Command::new("sh")
-        .arg("-c")
-        .arg(format!("ulimit -v {MEMORY_KIB} && {feed} \"$0\" \"$@\""))
-        .arg(BIN)
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    // Drained while it runs: a long message must not fill the pipe and stall the run.
-    let drain = |pipe: Option<Box<dyn std::io::Read + Send>>| {
-        std::thread::spawn(move || {
-            let mut bytes = Vec::new();
-            if let Some(mut pipe) = pipe {
-                let _ = pipe.read_to_end(&mut bytes);
-            }
-            bytes
-        })
-    };
-    let stdout = drain(child.stdout.take().map(|p| Box::new(p) as _));
-    let stderr = drain(child.stderr.take().map(|p| Box::new(p) as _));
-    let start = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().unwrap() {
-            break status;
-        }
-        if start.elapsed() > TIME_LIMIT {
-            let _ = child.kill();
-            panic!("{args:?} hangs (killed after {TIME_LIMIT:?})");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let out = Output {
-        status,
-        stdout: stdout.join().unwrap(),
-        stderr: stderr.join().unwrap(),
-    };
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!err.contains("panicked"), "{args:?} panics: {err}");
-    assert!(
-        !err.contains("memory allocation"),
-        "{args:?} allocates beyond the limit: {err}"
-    );
-    out
-}
-
-/// Runs a case that must fail with an `outliner: error:` message containing `expect`;
-/// returns standard error.
-fn fails(dir: &Path, args: &[&str], expect: &str) -> String {
-    let out = run_in(dir, args);
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert!(!out.status.success(), "{args:?} succeeded: {err}");
-    assert!(err.starts_with("outliner: error: "), "{args:?}: {err}");
-    assert!(
-        err.contains(expect),
-        "{args:?}: expected {expect:?} in {err}"
-    );
-    assert!(
-        err.lines().all(|l| l.chars().count() <= 400),
-        "{args:?}: an error line is too long"
-    );
-    err
+    run::run(dir, args, feed)
 }
 
 /// Three vertices as 36 bytes of `f32`.

@@ -462,10 +462,11 @@ fn thin(
         let (cx, cy) = key(p);
         let crowded = (-reach..=reach).any(|dx| {
             (-reach..=reach).any(|dy| {
-                grid.get(&(cx + dx, cy + dy)).is_some_and(|cell| {
-                    cell.iter()
-                        .any(|q| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) < r * r)
-                })
+                grid.get(&(cx.saturating_add(dx), cy.saturating_add(dy)))
+                    .is_some_and(|cell| {
+                        cell.iter()
+                            .any(|q| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) < r * r)
+                    })
             })
         });
         if !crowded {
