@@ -366,3 +366,120 @@ fn a_named_projected_crs_is_planar_and_passed_through() {
     assert_eq!(v["projection"]["method"], "transverse_mercator");
     assert!(v["stats"]["area"].as_f64().unwrap() > 1e11);
 }
+
+/// Twice the signed area of a ring (counter-clockwise positive).
+fn twice_area(ring: &[Point]) -> f64 {
+    (0..ring.len())
+        .map(|i| {
+            let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum()
+}
+
+/// Whether `q` is inside the ring (even–odd crossings).
+fn contains(ring: &[Point], q: Point) -> bool {
+    let mut inside = false;
+    for i in 0..ring.len() {
+        let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+        if (a[1] <= q[1]) != (b[1] <= q[1])
+            && q[0] < a[0] + (q[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0])
+        {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+#[test]
+fn voronoi_bounds_in_lon_lat_clip_the_cells_in_lon_lat() {
+    let dir = scratch("voronoi-bounds");
+    let centre = [24.9, 60.2];
+    let enu = Enu::at(centre);
+    // 60 sites scattered over 2 km × 2 km (a fixed generator).
+    let mut state: u64 = 99;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let sites: Vec<Point> = (0..60)
+        .map(|_| enu.inverse([next() * 2000.0 - 1000.0, next() * 2000.0 - 1000.0]))
+        .collect();
+    let input = dir.join("sites.geojson");
+    let doc = serde_json::json!({"type": "MultiPoint", "coordinates": sites});
+    std::fs::write(&input, doc.to_string()).unwrap();
+    // Narrower than the sites east–west, wider north–south.
+    let [x0, y0, x1, y1] = [24.895, 60.185, 24.91, 60.215];
+    let bounds = format!("{x0},{y0},{x1},{y1}");
+    let out = dir.join("cells.geojson");
+    run_ok(&[
+        "voronoi",
+        input.to_str().unwrap(),
+        &format!("--bounds={bounds}"),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let value: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let mut cells: Vec<(usize, Vec<Point>)> = Vec::new();
+    for feature in value["features"].as_array().unwrap() {
+        assert_eq!(feature["geometry"]["type"], "Polygon");
+        let site = feature["properties"]["point"].as_u64().unwrap() as usize;
+        let ring = rings(&serde_json::json!({"features": [feature]}).to_string()).remove(0);
+        assert_eq!(ring.first(), ring.last(), "closed");
+        let ring = ring[..ring.len() - 1].to_vec();
+        for p in &ring {
+            assert!(
+                (x0..=x1).contains(&p[0]) && (y0..=y1).contains(&p[1]),
+                "{p:?} outside the box"
+            );
+        }
+        assert!(ring.windows(2).all(|w| w[0] != w[1]), "repeated vertex");
+        assert!(twice_area(&ring) > 0.0, "counter-clockwise");
+        cells.push((site, ring));
+    }
+    // The cells tile the box in longitude/latitude.
+    let total: f64 = cells.iter().map(|(_, r)| twice_area(r) / 2.0).sum();
+    let box_area = (x1 - x0) * (y1 - y0);
+    assert!(
+        (total - box_area).abs() < 1e-9 * box_area,
+        "{total} vs {box_area}"
+    );
+    // Every place in the box is in the cell of its nearest site, measured in metres on
+    // the ellipsoid's tangent plane (up to a metre: the cells' edges are straight in
+    // metres, not in degrees).
+    for i in 0..40 {
+        for j in 0..40 {
+            let q = [
+                x0 + (x1 - x0) * (i as f64 + 0.5) / 40.0,
+                y0 + (y1 - y0) * (j as f64 + 0.5) / 40.0,
+            ];
+            let holding: Vec<usize> = cells
+                .iter()
+                .filter(|(_, r)| contains(r, q))
+                .map(|&(s, _)| s)
+                .collect();
+            assert_eq!(holding.len(), 1, "{q:?} is in {holding:?}");
+            let metres = |s: usize| {
+                let (a, b) = (enu.forward(sites[s]), enu.forward(q));
+                (a[0] - b[0]).hypot(a[1] - b[1])
+            };
+            let nearest = (0..sites.len()).map(metres).fold(f64::MAX, f64::min);
+            assert!(metres(holding[0]) <= nearest + 1.0, "{q:?}");
+        }
+    }
+    // A box wider than one projection holds is refused, naming --bounds.
+    let result = run(&[
+        "voronoi",
+        input.to_str().unwrap(),
+        "--bounds=-10,40,40,70",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&result.stderr);
+    assert!(
+        !result.status.success() && err.contains("--bounds"),
+        "{err}"
+    );
+}

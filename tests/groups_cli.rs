@@ -420,7 +420,7 @@ fn csv_columns_group_and_errors_name_the_group_or_the_fields() {
     std::fs::write(&txt, "0 0\n1 0\n0 1\n").unwrap();
     let err = error(&["hull", txt.to_str().unwrap(), "--group-by", "id"]);
     assert!(
-        err.contains("column \"id\" is named, but the input has no header"),
+        err.contains("p.txt: --group-by id: the input has no header line"),
         "{err}"
     );
     let wkt = dir.join("p.wkt");
@@ -469,4 +469,146 @@ fn csv_columns_group_and_errors_name_the_group_or_the_fields() {
         (area.abs() - 1.0).abs() < 1e-12,
         "group a's hull is the unit square: {area}"
     );
+}
+
+/// The keys and point counts of a grouped run's JSON, and the type-kept values of `field`
+/// on the GeoJSON features it writes.
+fn keys_and_properties(input: &Path, field: &str, out: &Path) -> (Vec<Value>, Vec<Value>) {
+    let json: Value = serde_json::from_str(&ok(&[
+        "hull",
+        input.to_str().unwrap(),
+        "--group-by",
+        field,
+        "--json",
+        "-o",
+        out.to_str().unwrap(),
+    ]))
+    .unwrap();
+    let keys = json["groups"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| g["key"].clone())
+        .collect();
+    let properties = read_json(out)["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["properties"][field].clone())
+        .collect();
+    (keys, properties)
+}
+
+/// Three points around `(x, 0)`: a triangle, so every group has a hull.
+fn triangle_at(x: f64) -> Vec<Point> {
+    vec![[x, 0.0], [x + 1.0, 0.0], [x, 1.0]]
+}
+
+#[test]
+fn group_keys_keep_their_type_numbers_by_value_strings_by_bytes() {
+    let dir = scratch("types");
+    let out = dir.join("out.geojson");
+    // CSV: a column of numbers is numbers, one with a code written with a leading zero
+    // stays text, and so does a column with a word in it.
+    let csv = dir.join("p.csv");
+    let mut text = String::from("x,y,zone,code,name\n");
+    for (x, zone, code, name) in [
+        (0.0, "10", "010", "b10"),
+        (5.0, "2", "2", "b2"),
+        (9.0, "2.5", "1", "b2"),
+    ] {
+        for p in triangle_at(x) {
+            text.push_str(&format!("{},{},{zone},{code},{name}\n", p[0], p[1]));
+        }
+    }
+    std::fs::write(&csv, text).unwrap();
+    let (keys, properties) = keys_and_properties(&csv, "zone", &out);
+    assert_eq!(keys, [json!(2), json!(2.5), json!(10)]);
+    assert_eq!(properties, keys);
+    let (keys, properties) = keys_and_properties(&csv, "code", &out);
+    assert_eq!(keys, [json!("010"), json!("1"), json!("2")]);
+    assert_eq!(properties, keys);
+    let (keys, _) = keys_and_properties(&csv, "name", &out);
+    assert_eq!(keys, [json!("b10"), json!("b2")]);
+    // GeoJSON: numbers as numbers, strings that look like numbers as strings.
+    let geo = dir.join("p.geojson");
+    let features = [(0.0, 10, "10"), (5.0, 2, "2"), (9.0, 1, "1")]
+        .iter()
+        .map(|&(x, n, s)| feature(&triangle_at(x), json!({"n": n, "s": s})))
+        .collect();
+    std::fs::write(&geo, collection(features)).unwrap();
+    let (keys, properties) = keys_and_properties(&geo, "n", &out);
+    assert_eq!(keys, [json!(1), json!(2), json!(10)]);
+    assert_eq!(properties, keys);
+    let (keys, properties) = keys_and_properties(&geo, "s", &out);
+    assert_eq!(keys, [json!("1"), json!("10"), json!("2")]);
+    assert_eq!(properties, keys);
+    // A shapefile: a numeric .dbf field by value, a character one by bytes.
+    let shp = dir.join("in.shp");
+    let table = shapefile::dbase::TableWriterBuilder::new()
+        .add_numeric_field("zone".try_into().unwrap(), 10, 0)
+        .add_character_field("label".try_into().unwrap(), 10);
+    let mut writer = shapefile::Writer::from_path(&shp, table).unwrap();
+    for (x, zone) in [(0.0, 10.0), (5.0, 2.0), (9.0, 1.0)] {
+        let shape = shapefile::Multipoint::new(
+            triangle_at(x)
+                .iter()
+                .map(|p| shapefile::Point { x: p[0], y: p[1] })
+                .collect(),
+        );
+        let mut record = shapefile::dbase::Record::default();
+        record.insert(
+            "zone".into(),
+            shapefile::dbase::FieldValue::Numeric(Some(zone)),
+        );
+        record.insert(
+            "label".into(),
+            shapefile::dbase::FieldValue::Character(Some(format!("{zone}"))),
+        );
+        writer.write_shape_and_record(&shape, &record).unwrap();
+    }
+    drop(writer);
+    let (keys, properties) = keys_and_properties(&shp, "zone", &out);
+    let numbers: Vec<f64> = keys.iter().map(|k| k.as_f64().unwrap()).collect();
+    assert_eq!(numbers, [1.0, 2.0, 10.0]);
+    assert!(properties.iter().all(Value::is_number), "{properties:?}");
+    let (keys, properties) = keys_and_properties(&shp, "label", &out);
+    assert_eq!(keys, [json!("1"), json!("10"), json!("2")]);
+    assert_eq!(properties, keys);
+}
+
+#[test]
+fn a_missing_group_field_names_the_option_the_input_and_the_fields_there_are() {
+    let dir = scratch("missing");
+    let csv = dir.join("p.csv");
+    std::fs::write(&csv, "x,y,district\n0,0,a\n1,0,a\n0,1,a\n").unwrap();
+    let geo = dir.join("p.geojson");
+    let features = vec![feature(
+        &triangle_at(0.0),
+        json!({"district": "a", "kind": 1}),
+    )];
+    std::fs::write(&geo, collection(features)).unwrap();
+    let shp = dir.join("p.shp");
+    ok(&[
+        "hull",
+        csv.to_str().unwrap(),
+        "--group-by",
+        "district",
+        "-o",
+        shp.to_str().unwrap(),
+    ]);
+    let las = dir.join("p.las");
+    las_tile(&las);
+    for (input, fields) in [
+        (&csv, "x, y, district"),
+        (&geo, "district, kind"),
+        (&shp, "id, district, method, points"),
+        (&las, "classification, point_source_id"),
+    ] {
+        let err = error(&["hull", input.to_str().unwrap(), "--group-by", "nope"]);
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(input.to_str().unwrap()), "{err}");
+        assert!(err.contains("--group-by nope: no such field"), "{err}");
+        assert!(err.contains(fields), "{input:?}: {err}");
+    }
 }

@@ -2,6 +2,7 @@
 
 use super::RunArgs;
 use super::error::CliError;
+use super::geographic::metric_box;
 use super::geometry::Geometry;
 use super::pipeline::{Job, Method, Solution, ms};
 use super::report::{plural, short};
@@ -20,7 +21,8 @@ pub enum Kind {
     /// The triangulation plus the Voronoi vertices and cells; cells written as polygons
     /// are clipped to `bounds` (default: the points' box, enlarged).
     Voronoi {
-        /// The clipping box, in the method's coordinates.
+        /// The clipping box, in the input's coordinates (longitude/latitude for such
+        /// input).
         bounds: Option<BoundingBox>,
     },
     /// The hull and its polygon.
@@ -31,8 +33,9 @@ pub enum Kind {
 #[derive(Debug, Args)]
 pub struct VoronoiArgs {
     /// The box the cells written as polygons (.geojson, .wkt, .shp) are clipped to:
-    /// XMIN,YMIN,XMAX,YMAX (default: the points' bounding box enlarged by a tenth of its
-    /// larger side on every side).
+    /// XMIN,YMIN,XMAX,YMAX, in the input's coordinates (longitude/latitude for such input;
+    /// default: the points' bounding box enlarged by a tenth of its larger side on every
+    /// side, in metres for longitude/latitude input).
     #[arg(long, value_name = "XMIN,YMIN,XMAX,YMAX", value_parser = parse_bounds, allow_hyphen_values = true, help_heading = "GIS output")]
     pub bounds: Option<BoundingBox>,
 
@@ -141,6 +144,13 @@ impl Method for Kind {
         }
     }
 
+    fn clip_back(&self) -> Option<BoundingBox> {
+        match self {
+            Kind::Voronoi { bounds } => *bounds,
+            _ => None,
+        }
+    }
+
     fn solve(&self, job: &Job<'_>) -> Result<Solution, CliError> {
         let t = job.triangulation()?;
         let mut solution = Solution::default();
@@ -154,16 +164,20 @@ impl Method for Kind {
         if job.want.geometry {
             let mut geometry = match *self {
                 Kind::Delaunay => triangle_geometry(t),
-                Kind::Voronoi { bounds } => {
-                    if bounds.is_some() && job.geographic {
-                        return Err(CliError::Usage(format!(
-                            "{}: --bounds is not supported for longitude/latitude input (the cells are made in local metres); give --planar to clip in degrees",
-                            job.input
-                        )));
+                Kind::Voronoi { bounds } => match (bounds, job.projection) {
+                    // Longitude/latitude: clipped in metres to a box holding the given
+                    // one, then to the box itself once back in longitude/latitude.
+                    (Some(bounds), Some(projection)) => {
+                        let metric = metric_box(projection, bounds).map_err(|error| {
+                            CliError::Usage(format!("{}: --bounds: {error}", job.input))
+                        })?;
+                        cell_geometry(t, metric)
                     }
-                    let bounds = bounds.or_else(|| default_bounds(t.points()));
-                    bounds.map_or_else(Geometry::default, |b| cell_geometry(t, b))
-                }
+                    (bounds, _) => {
+                        let bounds = bounds.or_else(|| default_bounds(t.points()));
+                        bounds.map_or_else(Geometry::default, |b| cell_geometry(t, b))
+                    }
+                },
                 Kind::Hull => {
                     let mut geometry = Geometry::default();
                     if !t.is_collinear() {

@@ -4,8 +4,8 @@
 use super::RunArgs;
 use super::error::CliError;
 use super::geometry::Geometry;
-use outliner::geometry::Point;
 use outliner::geometry::geographic::{GeographicError, LocalProjection};
+use outliner::geometry::{BoundingBox, Orientation, Point, Polygon, orientation};
 use outliner::io::input::{InputFormat, InputPoints};
 use outliner::io::json::{Output, Projection};
 use outliner::render::{Scene, Shapes};
@@ -70,6 +70,11 @@ impl Projected {
             original,
             index,
         })
+    }
+
+    /// The projection the points are in.
+    pub fn projection(&self) -> &LocalProjection {
+        &self.projection
     }
 
     /// The points as read.
@@ -159,4 +164,101 @@ impl Projected {
 fn degrees(value: f64, positive: char, negative: char) -> String {
     let side = if value < 0.0 { negative } else { positive };
     format!("{:.2}°{side}", value.abs())
+}
+
+/// A box in longitude/latitude as a box in the local metres of `projection` that holds
+/// it with a margin (its edges are curves there): for clipping in metres first, then in
+/// longitude/latitude with [`clip_cells`]. The box must be one that a projection of its
+/// own could hold (not wider than [`LocalProjection::around`] accepts).
+pub fn metric_box(
+    projection: &LocalProjection,
+    bounds: BoundingBox,
+) -> Result<BoundingBox, GeographicError> {
+    const STEPS: usize = 32;
+    let [x0, y0] = bounds.min;
+    let [x1, y1] = bounds.max;
+    let along = |k: usize| k as f64 / STEPS as f64;
+    let boundary: Vec<Point> = (0..=STEPS)
+        .flat_map(|k| {
+            let (x, y) = (x0 + (x1 - x0) * along(k), y0 + (y1 - y0) * along(k));
+            [[x, y0], [x, y1], [x0, y], [x1, y]]
+        })
+        .collect();
+    LocalProjection::around(&boundary)?;
+    let projected: Vec<Point> = boundary.iter().map(|&p| projection.forward(p)).collect();
+    let b = BoundingBox::of(&projected).ok_or(GeographicError::Empty)?;
+    let margin = 0.01 * (b.max[0] - b.min[0]).max(b.max[1] - b.min[1]) + 1.0;
+    Ok(BoundingBox {
+        min: [b.min[0] - margin, b.min[1] - margin],
+        max: [b.max[0] + margin, b.max[1] + margin],
+    })
+}
+
+/// The polygons of `geometry` (convex, without holes: Voronoi cells) clipped to `bounds`;
+/// a polygon left with no area goes, with its own properties. Vertices on the box's edges
+/// get the edge's coordinate exactly.
+pub fn clip_cells(mut geometry: Geometry, bounds: BoundingBox) -> Geometry {
+    let own = std::mem::take(&mut geometry.polygon_properties);
+    let polygons = std::mem::take(&mut geometry.polygons);
+    for (k, polygon) in polygons.into_iter().enumerate() {
+        let ring = clip_ring(&polygon.exterior, bounds);
+        let flat = ring
+            .windows(3)
+            .all(|w| orientation(w[0], w[1], w[2]) == Orientation::Collinear);
+        if ring.len() < 3 || flat {
+            continue;
+        }
+        geometry.polygons.push(Polygon {
+            exterior: ring,
+            holes: Vec::new(),
+        });
+        if let Some(properties) = own.get(k) {
+            geometry.polygon_properties.push(properties.clone());
+        }
+    }
+    geometry
+}
+
+/// Sutherland–Hodgman: the part of a convex ring inside the box, without repeated
+/// vertices.
+fn clip_ring(ring: &[Point], bounds: BoundingBox) -> Vec<Point> {
+    let mut ring = ring.to_vec();
+    // Each edge of the box: the axis, its value, and whether the inside is below it.
+    let edges = [
+        (0, bounds.min[0], false),
+        (0, bounds.max[0], true),
+        (1, bounds.min[1], false),
+        (1, bounds.max[1], true),
+    ];
+    for (axis, value, below) in edges {
+        let inside = |p: &Point| {
+            if below {
+                p[axis] <= value
+            } else {
+                p[axis] >= value
+            }
+        };
+        let mut out = Vec::with_capacity(ring.len() + 1);
+        for (i, &a) in ring.iter().enumerate() {
+            let b = ring[(i + 1) % ring.len()];
+            if inside(&a) {
+                out.push(a);
+            }
+            if inside(&a) != inside(&b) && a[axis] != value && b[axis] != value {
+                let f = (value - a[axis]) / (b[axis] - a[axis]);
+                let mut p = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
+                p[axis] = value;
+                out.push(p);
+            }
+        }
+        ring = out;
+        if ring.is_empty() {
+            break;
+        }
+    }
+    ring.dedup();
+    while ring.len() > 1 && ring.first() == ring.last() {
+        ring.pop();
+    }
+    ring
 }

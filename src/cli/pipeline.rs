@@ -11,7 +11,7 @@ use super::RunArgs;
 use super::atomic::check_outputs;
 use super::batch;
 use super::error::CliError;
-use super::geographic::{Projected, is_geographic};
+use super::geographic::{Projected, clip_cells, is_geographic};
 use super::geometry::{Geometry, round_point, rounded_output};
 use super::groups::{one_record_properties, split};
 use super::progress;
@@ -19,7 +19,8 @@ use super::read::{input_name, read_input};
 use super::report::{format_ms, plural};
 use super::targets::{Delivery, Target, deliver, targets};
 use outliner::delaunay::{Triangulation, TriangulationError};
-use outliner::geometry::{Point, PointError};
+use outliner::geometry::geographic::LocalProjection;
+use outliner::geometry::{BoundingBox, Point, PointError};
 use outliner::io::input::InputPoints;
 use outliner::io::json::{Group as OutputGroup, Output};
 use outliner::io::raster::PixelMode;
@@ -43,6 +44,13 @@ pub trait Method: Sync {
     /// vertices (crust and NN-crust take the blobs of a drawing instead).
     fn image_pixels(&self) -> PixelMode {
         PixelMode::Outline
+    }
+
+    /// For longitude/latitude input: a box in longitude/latitude that the result's
+    /// polygons (convex, without holes: Voronoi cells) are clipped to once projected back
+    /// (the solve step clips them in metres to a box holding it); none by default.
+    fn clip_back(&self) -> Option<BoundingBox> {
+        None
     }
 }
 
@@ -69,9 +77,9 @@ pub struct Job<'a> {
     pub want: Want,
     /// The points read, in the coordinates the method works in, with their origins.
     pub points: &'a InputPoints,
-    /// Whether the input is longitude/latitude, projected to local metres for the method
-    /// (so that parameters in the input's coordinates do not apply as they are).
-    pub geographic: bool,
+    /// For longitude/latitude input, the projection to the local metres the method works
+    /// in (so that parameters in the input's coordinates do not apply as they are).
+    pub projection: Option<&'a LocalProjection>,
     /// The triangulation of `points` and its milliseconds, once made.
     triangulation: OnceCell<(Triangulation, f64)>,
 }
@@ -83,7 +91,7 @@ impl<'a> Job<'a> {
             input,
             want,
             points,
-            geographic: false,
+            projection: None,
             triangulation: OnceCell::new(),
         }
     }
@@ -280,7 +288,7 @@ impl Step<'_> {
             None
         };
         let mut job = Job::new(self.input, self.want, &read);
-        job.geographic = projected.is_some();
+        job.projection = projected.as_ref().map(Projected::projection);
         let solution = self.method.solve(&job)?;
         let delaunay = job.triangulation_ms().map(|ms| ("delaunay", ms));
         let mut out = solution.output;
@@ -299,6 +307,9 @@ impl Step<'_> {
         if let Some(projected) = &projected {
             out = projected.output_back(out);
             geometry = geometry.map(|g| projected.geometry_back(g));
+            if let Some(bounds) = self.method.clip_back() {
+                geometry = geometry.map(|g| clip_cells(g, bounds));
+            }
             summary = format!("{summary}, {}", projected.summary());
             if group {
                 picture = projected.scene_back(picture);

@@ -4,9 +4,9 @@ use super::error::CliError;
 use super::progress;
 use super::{InputFormat, RunArgs};
 use outliner::io::budget::PointBudget;
-use outliner::io::input::{self, InputFormat as Format, InputOptions, InputPoints};
+use outliner::io::input::{self, InputError, InputFormat as Format, InputOptions, InputPoints};
 use outliner::io::raster::{Foreground, ImageOptions, PixelMode};
-use outliner::io::text;
+use outliner::io::text::{self, TextError};
 
 /// The input as error messages and reports name it: its path, or `<stdin>` for `-`.
 pub fn input_name(args: &RunArgs) -> String {
@@ -152,9 +152,32 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
             keep: args.group_by.iter().cloned().collect(),
         },
     };
-    let read = input::read_from(&bytes, &shown, file, format, &options)?;
+    let read = input::read_from(&bytes, &shown, file, format, &options)
+        .map_err(|error| as_group_by_error(args, error))?;
     for warning in &read.warnings {
         progress::warn(&format!("{shown}: {warning}"));
     }
     Ok((read, format))
+}
+
+/// A text column that `--group-by` asks for and the input lacks, said as the error of
+/// `--group-by` (as [`super::groups::split`] says it for the other formats).
+fn as_group_by_error(args: &RunArgs, error: InputError) -> CliError {
+    let Some(field) = &args.group_by else {
+        return error.into();
+    };
+    match error {
+        InputError::Text(TextError::NoColumn {
+            input, line, names, ..
+        }) => CliError::Usage(format!(
+            "{input}:{line}: --group-by {field}: no such field (the header has {names})"
+        )),
+        InputError::Text(TextError::NoHeader { input, column }) if column == *field => {
+            CliError::Usage(format!(
+                "{input}: --group-by {field}: the input has no header line naming its columns, \
+                 so no field to group by"
+            ))
+        }
+        error => error.into(),
+    }
 }

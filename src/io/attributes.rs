@@ -54,6 +54,43 @@ pub enum Values {
 }
 
 impl Values {
+    /// A column of an untyped input (a CSV column) typed by its values: whole numbers if
+    /// every value is one, numbers as written (whole ones as integers) and `null` for empty
+    /// fields if every other value is a finite number, else text. A number
+    /// written with a leading zero (`007`, a code rather than a count) makes the column
+    /// text, so that codes keep their digits.
+    ///
+    /// ```
+    /// use outliner::io::attributes::Values;
+    /// let text = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    /// assert_eq!(Values::from_text(text(&["10", "2"])), Values::Integer(vec![10, 2]));
+    /// assert_eq!(
+    ///     Values::from_text(text(&["1.5", "2"])),
+    ///     Values::Json(vec![serde_json::json!(1.5), serde_json::json!(2)])
+    /// );
+    /// assert_eq!(
+    ///     Values::from_text(text(&["3", ""])),
+    ///     Values::Json(vec![serde_json::json!(3), serde_json::Value::Null])
+    /// );
+    /// assert_eq!(Values::from_text(text(&["007", "12"])), Values::Text(text(&["007", "12"])));
+    /// assert_eq!(Values::from_text(text(&["north", "2"])), Values::Text(text(&["north", "2"])));
+    /// ```
+    pub fn from_text(values: Vec<String>) -> Values {
+        let numeric = |v: &String| v.is_empty() || number(v).is_some();
+        if values.is_empty() || values.iter().all(String::is_empty) || !values.iter().all(numeric) {
+            return Values::Text(values);
+        }
+        if let Some(integers) = values.iter().map(|v| v.parse::<i64>().ok()).collect() {
+            return Values::Integer(integers);
+        }
+        Values::Json(
+            values
+                .iter()
+                .map(|v| number(v).map_or(Value::Null, |x| integral(v).unwrap_or(x.into())))
+                .collect(),
+        )
+    }
+
     /// The number of records.
     ///
     /// ```
@@ -173,9 +210,11 @@ impl Attributes {
     /// ```
     pub fn subset(&self, kept: &[usize]) -> Attributes {
         let Some(records) = &self.record_of else {
-            let mut table = self.clone();
-            table.retain_points(kept);
-            return table;
+            // Point i is record i: the rows of the kept points, without copying the others.
+            return Attributes {
+                fields: self.fields_of(kept),
+                record_of: None,
+            };
         };
         let mut renumbered = std::collections::HashMap::new();
         let mut old_records = Vec::new();
@@ -190,17 +229,37 @@ impl Attributes {
             })
             .collect();
         Attributes {
-            fields: self
-                .fields
-                .iter()
-                .map(|f| Field {
-                    name: f.name.clone(),
-                    values: pick(&f.values, &old_records),
-                })
-                .collect(),
+            fields: self.fields_of(&old_records),
             record_of: Some(record_of),
         }
     }
+
+    /// Every field with the rows `records` only.
+    fn fields_of(&self, records: &[usize]) -> Vec<Field> {
+        self.fields
+            .iter()
+            .map(|f| Field {
+                name: f.name.clone(),
+                values: pick(&f.values, records),
+            })
+            .collect()
+    }
+}
+
+/// The finite number `text` writes, unless it has a leading zero (`007`, `-01`).
+fn number(text: &str) -> Option<f64> {
+    let digits = text.trim_start_matches(['-', '+']);
+    let leading_zero = digits.len() > 1 && digits.starts_with('0') && !digits.starts_with("0.");
+    let looks_numeric = digits.starts_with(|c: char| c.is_ascii_digit() || c == '.');
+    if leading_zero || !looks_numeric {
+        return None;
+    }
+    text.parse::<f64>().ok().filter(|x| x.is_finite())
+}
+
+/// `text` as a JSON integer, if it writes one.
+fn integral(text: &str) -> Option<Value> {
+    text.parse::<i64>().ok().map(Value::from)
 }
 
 /// The rows `kept` of `values`.

@@ -123,6 +123,19 @@ pub enum TextError {
         /// What is missing or ambiguous.
         message: String,
     },
+    /// A column asked for as an attribute ([`Columns::keep`]) that the header does not
+    /// name.
+    #[error("{input}:{line}: no column named \"{column}\" (the header has {names})")]
+    NoColumn {
+        /// The path, or `<stdin>`.
+        input: String,
+        /// The header's 1-based line.
+        line: usize,
+        /// The name asked for (cut and escaped).
+        column: String,
+        /// The header's names, comma separated (cut and escaped).
+        names: String,
+    },
     /// A column named without a header line to find it in.
     #[error("{input}: column \"{column}\" is named, but the input has no header line")]
     NoHeader {
@@ -255,6 +268,18 @@ pub fn parse_columns(
                 header: echo(content),
                 message,
             };
+            if let Some(missing) = columns
+                .keep
+                .iter()
+                .find(|k| !names.contains(&normalized(k)))
+            {
+                return Err(TextError::NoColumn {
+                    input: input.to_owned(),
+                    line,
+                    column: echo(missing),
+                    names: echo(&fields.join(", ")),
+                });
+            }
             let picked = pick(&names, columns).map_err(header_error)?;
             read.geographic = picked.geographic;
             chosen = Some(picked);
@@ -321,7 +346,7 @@ pub fn parse_columns(
                 .zip(kept)
                 .map(|(name, values)| Field {
                     name: name.clone(),
-                    values: Values::Text(values),
+                    values: Values::from_text(values),
                 })
                 .collect(),
             record_of: None,
@@ -394,7 +419,8 @@ pub struct Columns {
     pub x: Option<Column>,
     /// The y (or latitude, northing) column; default from the header or the second.
     pub y: Option<Column>,
-    /// Columns to keep as text attributes, by header name.
+    /// Columns to keep as attributes, by header name: numbers where every value of the
+    /// column is one ([`Values::from_text`]), else text.
     pub keep: Vec<String>,
 }
 
