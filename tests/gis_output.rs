@@ -502,10 +502,15 @@ fn voronoi_cells_tile_their_box_in_every_format() {
                 "the duplicate has no cell of its own"
             );
             sites.push(site);
-            // Inside the box; a site inside the box is inside its (convex) cell.
+            // Inside the box (a given box exactly; the default one, computed here on our
+            // own, to rounding); a site inside the box is inside its (convex) cell.
+            let slack = if bounds.is_some() { 0.0 } else { 1e-12 };
             for p in &ring {
                 assert!(
-                    p[0] >= b[0] && p[0] <= b[2] && p[1] >= b[1] && p[1] <= b[3],
+                    p[0] >= b[0] - slack
+                        && p[0] <= b[2] + slack
+                        && p[1] >= b[1] - slack
+                        && p[1] <= b[3] + slack,
                     "{p:?}"
                 );
             }

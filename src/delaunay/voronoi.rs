@@ -208,7 +208,9 @@ fn clip_closer_to(polygon: &[Point], s: Point, q: Point) -> Vec<Point> {
         }
         if (da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0) {
             let f = (da / 2.0) / (da / 2.0 - db / 2.0);
-            out.push([a[0] * (1.0 - f) + b[0] * f, a[1] * (1.0 - f) + b[1] * f]);
+            // A coordinate a and b share is kept exactly (a crossing on a box edge stays on it).
+            let between = |x: f64, y: f64| if x == y { x } else { x * (1.0 - f) + y * f };
+            out.push([between(a[0], b[0]), between(a[1], b[1])]);
         }
     }
     out
