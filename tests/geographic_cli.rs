@@ -483,3 +483,57 @@ fn voronoi_bounds_in_lon_lat_clip_the_cells_in_lon_lat() {
         "{err}"
     );
 }
+
+#[test]
+fn a_shapefile_prj_says_whether_it_is_lon_lat_and_is_passed_through() {
+    let dir = scratch("prj");
+    let enu = Enu::at([24.9, 60.2]);
+    let lonlat: Vec<Point> = block().iter().map(|&p| enu.inverse(p)).collect();
+    for (name, prj, geographic) in [
+        (
+            "wgs84",
+            "GEOGCS[\"GCS_WGS_1984\",DATUM[\"D_WGS_1984\",SPHEROID[\"WGS_1984\",6378137.0,298.257223563]],PRIMEM[\"Greenwich\",0.0],UNIT[\"Degree\",0.0174532925199433]]",
+            true,
+        ),
+        (
+            "tm35",
+            "PROJCS[\"ETRS89_TM35FIN_E_N\",GEOGCS[\"GCS_ETRS_1989\"]]",
+            false,
+        ),
+    ] {
+        let shp = dir.join(format!("{name}.shp"));
+        let mut writer = shapefile::ShapeWriter::from_path(&shp).unwrap();
+        let points: Vec<shapefile::Point> = lonlat
+            .iter()
+            .map(|p| shapefile::Point { x: p[0], y: p[1] })
+            .collect();
+        writer
+            .write_shape(&shapefile::Multipoint::new(points))
+            .unwrap();
+        drop(writer);
+        std::fs::write(shp.with_extension("prj"), prj).unwrap();
+        let out = dir.join(format!("{name}-out.shp"));
+        let json = run_ok(&[
+            "alpha",
+            "--radius",
+            "100",
+            shp.to_str().unwrap(),
+            "--json",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        let v: Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(v.get("projection").is_some(), geographic, "{name}");
+        if geographic {
+            // 100 m in metres: the block's one region, its two courtyards as holes.
+            let polygons = v["polygons"].as_array().unwrap();
+            assert_eq!(polygons.len(), 1, "{name}");
+            assert_eq!(polygons[0]["holes"].as_array().unwrap().len(), 2, "{name}");
+        }
+        assert_eq!(
+            std::fs::read_to_string(out.with_extension("prj")).unwrap(),
+            prj,
+            "{name}"
+        );
+    }
+}

@@ -253,11 +253,12 @@ fn one_input_feature_brings_its_properties() {
     assert_eq!(names, [json!("a"), json!("b")]);
 }
 
-/// A LAS tile made with the `las` crate: two buildings (class 6) from two flight lines
+/// A LAS tile made with the `las` crate (LAZ when the path ends in `.laz`): two buildings (class 6) from two flight lines
 /// (point source 1 and 2), ground (class 2) around them from source 3.
 fn las_tile(path: &Path) -> usize {
     let mut builder = las::Builder::from((1, 4));
     builder.point_format = las::point::Format::new(6).unwrap();
+    builder.point_format.is_compressed = path.extension().is_some_and(|e| e == "laz");
     let scale = las::Transform {
         scale: 0.001,
         offset: 0.0,
@@ -611,4 +612,39 @@ fn a_missing_group_field_names_the_option_the_input_and_the_fields_there_are() {
         assert!(err.contains("--group-by nope: no such field"), "{err}");
         assert!(err.contains(fields), "{input:?}: {err}");
     }
+}
+
+#[test]
+fn a_laz_tile_gives_what_the_same_las_tile_gives() {
+    let dir = scratch("laz");
+    let (las, laz) = (dir.join("tile.las"), dir.join("tile.laz"));
+    assert_eq!(las_tile(&las), las_tile(&laz));
+    let bytes = std::fs::read(&laz).unwrap();
+    // LAZ marks its point format as compressed (bit 7 of the header's format byte).
+    assert_eq!(bytes[104] & 0x80, 0x80, "not compressed");
+    assert!(bytes.len() < std::fs::read(&las).unwrap().len());
+    let groups = |tile: &Path| {
+        let out: Value = serde_json::from_str(&ok(&[
+            "alpha",
+            "--radius",
+            "40",
+            tile.to_str().unwrap(),
+            "--group-by",
+            "classification",
+            "--class",
+            "2,6",
+            "--json",
+        ]))
+        .unwrap();
+        out["groups"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|g| (g["key"].clone(), g["points"].clone(), g["polygons"].clone()))
+            .collect::<Vec<_>>()
+    };
+    let from_laz = groups(&laz);
+    assert_eq!(from_laz.len(), 2);
+    assert!(from_laz.iter().all(|g| !g.2.as_array().unwrap().is_empty()));
+    assert_eq!(from_laz, groups(&las));
 }
