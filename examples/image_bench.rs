@@ -19,7 +19,8 @@
 //! - scikit-image: Pillow's PNG reader, `find_contours` at the middle level (sub-pixel
 //!   rings, not nested).
 //!
-//! The median of the runs is printed, with the ratio outliner / peer.
+//! The median of the runs is printed, with the ratios outliner / peer (own calls, the
+//! whole process's wall time and its peak memory), the date and the machine's load.
 
 use outliner::io::{
     budget::PointBudget,
@@ -106,6 +107,22 @@ fn library(path: &Path) {
     println!("{ms:.3} {rings}");
 }
 
+/// The 1-, 5- and 15-minute load averages.
+fn load() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|l| l.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "unknown".into())
+}
+
+/// The date and time in UTC, from `date`.
+fn now() -> String {
+    Command::new("date")
+        .args(["-u", "+%Y-%m-%d %H:%M UTC"])
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
+        .unwrap_or_default()
+}
+
 fn median(mut values: Vec<f64>) -> f64 {
     values.sort_by(f64::total_cmp);
     values[values.len() / 2]
@@ -138,6 +155,7 @@ fn main() {
         "scikit-image",
     ];
     let mut results: Vec<Vec<Run>> = vec![Vec::new(); names.len()];
+    let (started, load_before) = (now(), load());
     for _ in 0..runs {
         results[0].push(timed(Command::new(&me).arg("--library").arg(&png)));
         results[1].push(timed(
@@ -165,16 +183,24 @@ fn main() {
             ]
         })
         .collect();
-    println!("{WIDTH} × {HEIGHT} mask, median of {runs} interleaved runs");
-    println!("| tool | read + trace ms | process wall s | peak RSS MB |");
+    println!(
+        "{WIDTH} × {HEIGHT} mask, median of {runs} interleaved runs, {started}, load {load_before} before and {} after",
+        load()
+    );
+    println!("| tool | own calls ms | process wall s | peak RSS MB |");
     println!("| --- | ---: | ---: | ---: |");
     for (name, [ms, wall, rss]) in names.iter().zip(&medians) {
         println!("| {name} | {ms:.1} | {wall:.2} | {rss:.0} |");
     }
-    let lib = medians[0][0];
-    println!(
-        "outliner library / OpenCV: {:.2}, / scikit-image: {:.2}",
-        lib / medians[2][0],
-        lib / medians[3][0]
-    );
+    let ratio = |ours: usize, peer: usize, k: usize| medians[ours][k] / medians[peer][k];
+    for (ours, what) in [(0, "library"), (1, "command")] {
+        for (peer, name) in [(2, "OpenCV"), (3, "scikit-image")] {
+            println!(
+                "outliner {what} / {name}: own calls {:.2}, wall {:.2}, memory {:.2}",
+                ratio(ours, peer, 0),
+                ratio(ours, peer, 1),
+                ratio(ours, peer, 2)
+            );
+        }
+    }
 }

@@ -5,7 +5,7 @@
 //!
 //! The reference numbers were obtained by running the ignored test
 //! `write_cases_for_the_reference` (it writes each case's luma as a PNG), then
-//! `examples/image_reference.py` in a Python venv with scikit-image 0.25 (it writes
+//! `examples/image_reference.py` in a Python venv with scikit-image 0.26.0 (it writes
 //! `find_contours` at its default level, the middle of the image's range, as rings), then
 //! the ignored test `score_the_reference` (it scores those rings with the same
 //! `score_region` as here). The tests themselves need no Python.
@@ -243,9 +243,8 @@ fn default_command(name: &str, image: &Luma) -> Vec<Polygon> {
     polygons
 }
 
-/// scikit-image's `find_contours` on each case, scored as described at the top:
-/// (IoU, boundary Hausdorff in pixels).
-/// (IoU, Hausdorff in pixels), scikit-image 0.26.0 on the pixels these tests make, to
+/// scikit-image's `find_contours` on each case, scored as described at the top: (IoU,
+/// boundary Hausdorff in pixels), scikit-image 0.26.0 on the pixels these tests make, to
 /// eight and five digits.
 const SCIKIT_IMAGE: [(&str, f64, f64); 5] = [
     ("mask", 0.98995868, 0.50086),
@@ -442,6 +441,52 @@ fn a_dashed_and_a_dotted_ellipse_each_become_one_closed_curve() {
     assert_eq!(curves, [(true, n)], "dotted: {n} points");
     // The ellipse is about 714 px long: 60 dots.
     assert!((59..=61).contains(&n), "one point per dot: {n}");
+}
+
+#[test]
+fn curve_commands_on_a_drawing_take_its_strokes_by_default() {
+    // `outliner crust drawing.png` with no options: dark ink found by the border, each dash
+    // its centre line and each dot a point, joined into one closed curve.
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("image-shapes");
+    std::fs::create_dir_all(&dir).unwrap();
+    let dashed = drawn_ellipse(2.0, |s, _| s % 34.0 < 24.0);
+    let dotted = drawn_ellipse(2.5, |s, _| {
+        let phase = s % 12.0;
+        phase.min(12.0 - phase) <= 2.5
+    });
+    for (name, image) in [("dashed", dashed), ("dotted", dotted)] {
+        let png = dir.join(format!("{name}-ellipse.png"));
+        image::GrayImage::from_raw(image.width as u32, image.height as u32, image.pixels)
+            .unwrap()
+            .save(&png)
+            .unwrap();
+        for command in ["crust", "nn-crust"] {
+            let out = outliner(&[command, png.to_str().unwrap(), "--json"]);
+            assert!(
+                out.status.success(),
+                "{name} {command}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            let curves = v["curves"].as_array().unwrap();
+            let points = v["input"]["points"].as_u64().unwrap();
+            assert_eq!(curves.len(), 1, "{name} {command}: {curves:?}");
+            assert_eq!(curves[0]["closed"], true, "{name} {command}");
+            let vertices = curves[0]["vertices"].as_array().unwrap().len() as u64;
+            assert_eq!(
+                vertices, points,
+                "{name} {command}: every stroke point on it"
+            );
+            assert_eq!(v["parameters"]["foreground"], "dark", "{name} {command}");
+            assert_eq!(v["parameters"]["foreground_by_border"], true);
+            let summary = outliner(&[command, png.to_str().unwrap()]);
+            let line = String::from_utf8_lossy(&summary.stdout);
+            assert!(
+                line.contains("foreground dark (the border is the ground)"),
+                "{name} {command}: {line}"
+            );
+        }
+    }
 }
 
 /// Whether closed segments `a` and `b` meet, by exact orientation tests.

@@ -186,15 +186,11 @@ fn reindex(
 }
 
 fn parameters(out: &mut Output, image: &ImageRead, thresholds: Thresholds) {
-    let reading = &image.reading;
     let mut add = |name: &str, value: serde_json::Value| {
         out.parameters.insert(name.to_owned(), value);
     };
     add("outline", true.into());
     add("radius", PIXEL_RADIUS.into());
-    add("level", reading.level.into());
-    add("foreground", reading.side().into());
-    add("foreground_by_border", reading.by_border.into());
     if image.smooth > 0 {
         add("smooth", image.smooth.into());
     }
@@ -207,23 +203,44 @@ fn parameters(out: &mut Output, image: &ImageRead, thresholds: Thresholds) {
 }
 
 fn summary(out: &Output, image: &ImageRead) -> String {
-    let reading = &image.reading;
     format!(
-        "{}: the outline of a {} × {} image, {}, level {}, foreground {}{}, {}, {}, area {}, perimeter {}",
+        "{}: the outline of a {} × {} image, {}, {}, {}, area {}, perimeter {}",
         out.command,
         image.width,
         image.height,
         plural(out.input.points, "vertex", "vertices"),
+        plural(out.stats.components.unwrap_or(0), "region", "regions"),
+        plural(out.stats.holes.unwrap_or(0), "hole", "holes"),
+        short(out.stats.area.unwrap_or(0.0)),
+        short(out.stats.perimeter.unwrap_or(0.0)),
+    )
+}
+
+/// How an image was read, for the end of every method's summary line: `level 127.5,
+/// foreground dark (the border is the ground)`.
+pub fn reading_summary(image: &ImageRead) -> String {
+    let reading = &image.reading;
+    format!(
+        "level {}, foreground {}{}",
         short(reading.level),
         reading.side(),
         if reading.by_border {
             " (the border is the ground)"
         } else {
             ""
-        },
-        plural(out.stats.components.unwrap_or(0), "region", "regions"),
-        plural(out.stats.holes.unwrap_or(0), "hole", "holes"),
-        short(out.stats.area.unwrap_or(0.0)),
-        short(out.stats.perimeter.unwrap_or(0.0)),
+        }
     )
+}
+
+/// How an image was read, in the JSON's parameters of every method: `level`,
+/// `foreground` (`bright` or `dark`) and `foreground_by_border`.
+pub fn add_reading(out: &mut Output, image: &ImageRead) {
+    let reading = &image.reading;
+    for (name, value) in [
+        ("level", reading.level.into()),
+        ("foreground", reading.side().into()),
+        ("foreground_by_border", reading.by_border.into()),
+    ] {
+        out.parameters.insert(name.to_owned(), value);
+    }
 }

@@ -298,6 +298,11 @@ impl Step<'_> {
             total += ms;
         }
         let mut summary = solution.summary;
+        if let Some(image) = read.image() {
+            // Every method on an image says which side of the level it took.
+            summary = format!("{summary}, {}", super::outline::reading_summary(image));
+            super::outline::add_reading(&mut out, image);
+        }
         let mut geometry = solution.geometry;
         if let Some(tolerance) = self.args.simplify.filter(|_| !solution.simplified) {
             // In the solve step's coordinates: metres for longitude/latitude input.

@@ -709,12 +709,7 @@ impl Luma {
         options: &ImageOptions,
         budget: PointBudget,
     ) -> Result<Vec<Point>, ImageError> {
-        if options.stride == 0 || (options.stride > 1 && options.pixels != PixelMode::Fill) {
-            return Err(ImageError::Stride {
-                stride: options.stride,
-                pixels: options.pixels,
-            });
-        }
+        check_stride(options)?;
         let (mask, reading) = self.mask(options)?;
         let (w, h) = (self.width, self.height);
         let point = |col: usize, row: usize| [col as f64, (h - 1 - row) as f64];
@@ -845,6 +840,7 @@ impl Luma {
         budget: PointBudget,
     ) -> Result<(Vec<Point>, ImageRead), ImageError> {
         let (width, height) = (self.width, self.height);
+        check_stride(options)?;
         if options.pixels == PixelMode::Outline {
             let (polygons, reading) = self.outline(options, budget)?;
             let read = ImageRead {
@@ -875,6 +871,17 @@ impl Luma {
             },
         ))
     }
+}
+
+/// [`ImageError::Stride`] for a stride of zero, or above one outside fill mode.
+fn check_stride(options: &ImageOptions) -> Result<(), ImageError> {
+    if options.stride == 0 || (options.stride > 1 && options.pixels != PixelMode::Fill) {
+        return Err(ImageError::Stride {
+            stride: options.stride,
+            pixels: options.pixels,
+        });
+    }
+    Ok(())
 }
 
 /// How many vertices outline polygons have.
@@ -1087,12 +1094,20 @@ pub(crate) mod tests {
             Err(ImageError::Size { len: 3, .. })
         ));
         let image = Luma::new(2, 2, vec![0, 255, 0, 255]);
-        for (stride, pixels) in [(0, PixelMode::Fill), (2, PixelMode::Boundary)] {
+        for (stride, pixels) in [
+            (0, PixelMode::Fill),
+            (2, PixelMode::Boundary),
+            (3, PixelMode::Outline),
+        ] {
             let options = ImageOptions::default()
                 .with_stride(stride)
                 .with_pixels(pixels);
             assert!(matches!(
                 image.points(&options, ALL),
+                Err(ImageError::Stride { .. })
+            ));
+            assert!(matches!(
+                image.read(&options, ALL),
                 Err(ImageError::Stride { .. })
             ));
         }
