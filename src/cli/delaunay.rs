@@ -233,7 +233,7 @@ fn output(
                     .map(|c| c.iter().map(|v| v.index()).collect())
                     .unwrap_or_default();
                 return Err(CliError::Usage(format!(
-                    "{input}: Voronoi vertex {k}, the circumcenter of points {corners:?}, lies beyond the range of a double; scale the coordinates down"
+                    "{input}: Voronoi vertex {k}, the circumcenter of points {corners:?}, cannot be computed in doubles (it lies beyond their range, or the points differ by less than the precision of the largest of them); scale or translate the coordinates"
                 )));
             }
             out = out

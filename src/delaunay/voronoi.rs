@@ -185,20 +185,26 @@ impl<'a> Voronoi<'a> {
 
 /// Sutherland–Hodgman: the part of a convex polygon nearer to `s` than to `q`.
 ///
-/// Computed from halves and a normal scaled by a power of two to a length near ½, so that
-/// nothing overflows for any finite coordinates (the box may span the whole range of a
-/// double) and the sides of points near the bisector do not underflow.
+/// Computed with a normal scaled by a power of two to a length near ½, so that the sides
+/// of points near the bisector do not underflow, and, when some coordinate is beyond a
+/// quarter of the largest double, on halved coordinates, so that nothing overflows (the
+/// box may span the whole range of a double).
 fn clip_closer_to(polygon: &[Point], s: Point, q: Point) -> Vec<Point> {
-    let normal = [q[0] / 2.0 - s[0] / 2.0, q[1] / 2.0 - s[1] / 2.0];
+    let far = |p: &Point| p[0].abs() > f64::MAX / 4.0 || p[1].abs() > f64::MAX / 4.0;
+    let h = if polygon.iter().chain([&s, &q]).any(far) {
+        0.5
+    } else {
+        1.0
+    };
+    let (s, q) = ([s[0] * h, s[1] * h], [q[0] * h, q[1] * h]);
+    let normal = [q[0] - s[0], q[1] - s[1]];
     let size = normal[0].abs().max(normal[1].abs());
     if size == 0.0 {
         return polygon.to_vec();
     }
     let normal = crate::geometry::circle::scaled(normal, -(size.log2().floor() as i32) - 2);
-    let mid = [s[0] / 2.0 + q[0] / 2.0, s[1] / 2.0 + q[1] / 2.0];
-    let side = |p: Point| {
-        (p[0] / 2.0 - mid[0] / 2.0) * normal[0] + (p[1] / 2.0 - mid[1] / 2.0) * normal[1]
-    };
+    let mid = [(s[0] + q[0]) / 2.0, (s[1] + q[1]) / 2.0];
+    let side = |p: Point| (p[0] * h - mid[0]) * normal[0] + (p[1] * h - mid[1]) * normal[1];
     let mut out = Vec::with_capacity(polygon.len() + 1);
     for (i, &a) in polygon.iter().enumerate() {
         let b = polygon[(i + 1) % polygon.len()];

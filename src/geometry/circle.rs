@@ -35,25 +35,31 @@ pub fn circumcenter(a: Point, b: Point, c: Point) -> Point {
     let mut corners = [a, b, c];
     corners.sort_unstable_by(|p, q| lexicographic(*p, *q));
     let [a, b, c] = corners;
-    // Half the corners' spread: halves never overflow, even from -f64::MAX to f64::MAX.
-    let half = |p: f64, q: f64| p / 2.0 - q / 2.0;
-    let spread = [
-        half(b[0], a[0]),
-        half(b[1], a[1]),
-        half(c[0], a[0]),
-        half(c[1], a[1]),
-    ]
-    .into_iter()
-    .fold(0.0, |m: f64, v| m.max(v.abs()));
+    let differences = [b[0] - a[0], b[1] - a[1], c[0] - a[0], c[1] - a[1]];
+    let largest = |values: [f64; 4]| values.into_iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+    // Corners farther apart than the largest double: their half differences never
+    // overflow (and are exact there, far from the subnormals).
+    let (spread, halved) = if differences.iter().all(|d| d.is_finite()) {
+        (largest(differences), 0)
+    } else {
+        let half = |p: f64, q: f64| p / 2.0 - q / 2.0;
+        let halves = [
+            half(b[0], a[0]),
+            half(b[1], a[1]),
+            half(c[0], a[0]),
+            half(c[1], a[1]),
+        ];
+        (largest(halves), 1)
+    };
     if spread > 0.0 && !(SCALE_FREE_MIN..=SCALE_FREE_MAX).contains(&spread) {
-        let k = -(spread.log2().floor() as i32) - 1;
+        let k = -(spread.log2().floor() as i32) - halved;
         let center = center_of([a, b, c].map(|p| scaled(p, k)));
         return scaled(center, -k);
     }
     center_of([a, b, c])
 }
 
-/// Half corner distances within which the products of three distances in [`center_of`]
+/// Corner distances within which the products of three distances in [`center_of`]
 /// neither overflow nor underflow (2⁻³⁰⁰, 2³⁰⁰).
 const SCALE_FREE_MIN: f64 = f64::from_bits((1023 - 300) << 52);
 const SCALE_FREE_MAX: f64 = f64::from_bits((1023 + 300) << 52);

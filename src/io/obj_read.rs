@@ -121,12 +121,22 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, ObjError> {
         };
         let error = |message: String| ObjError::Line { line, message };
         match keyword {
-            "v" => vertices.push(vertex(words).ok_or_else(|| {
-                error(format!(
-                    "expected three numbers after `v` (and an optional w), found \"{}\"",
-                    echo(content.trim())
-                ))
-            })?),
+            "v" => {
+                let position = vertex(words).ok_or_else(|| {
+                    error(format!(
+                        "expected three numbers after `v` (and an optional w), found \"{}\"",
+                        echo(content.trim())
+                    ))
+                })?;
+                if !position.iter().all(|c| c.is_finite()) {
+                    return Err(error(format!(
+                        "vertex {}: \"{}\" is not a finite position",
+                        vertices.len() + 1,
+                        echo(content.trim())
+                    )));
+                }
+                vertices.push(position);
+            }
             "f" | "l" | "p" => {
                 let kind = match keyword {
                     "f" => Kind::Face,

@@ -247,7 +247,7 @@ pub fn sample_curves(shape: &Shape, sampling: &CurveSampling) -> Result<Sample, 
             Density::Epsilon(eps) => {
                 let lfs = lfs.as_ref().expect("computed for ε");
                 let lengths = epsilon_lengths(curve, eps, lfs, &mut rng);
-                refined(curve, lengths, eps, lfs)
+                refined(curve, lengths, eps, lfs)?
             }
         };
         let first = points.len();
@@ -571,14 +571,20 @@ fn epsilon_lengths(curve: &Curve, eps: f64, lfs: &LocalFeatureSize, rng: &mut St
 /// `lengths` (an ε-sample of `curve` by construction, up to the dense table's spacing) with
 /// samples added at every dense point that is farther than `ε · lfs` from both samples
 /// around it, until none is: what [`epsilon_of`] measures then holds. Returned in order
-/// along the curve from the first sample.
-fn refined(curve: &Curve, mut lengths: Vec<f64>, eps: f64, lfs: &LocalFeatureSize) -> Vec<f64> {
+/// along the curve from the first sample; an error when a round adds nothing new (an ε
+/// below what doubles resolve on the curve).
+fn refined(
+    curve: &Curve,
+    mut lengths: Vec<f64>,
+    eps: f64,
+    lfs: &LocalFeatureSize,
+) -> Result<Vec<f64>, SampleError> {
     let dense = curve.dense();
     let at = curve.dense_lengths();
     let feature: Vec<f64> = dense.iter().map(|&x| lfs.at(x)).collect();
     let length = curve.length();
     let Some(&start) = lengths.first() else {
-        return lengths;
+        return Ok(lengths);
     };
     // Arc length from the first sample, along the curve.
     let along = |s: f64| {
@@ -610,9 +616,19 @@ fn refined(curve: &Curve, mut lengths: Vec<f64>, eps: f64, lfs: &LocalFeatureSiz
             .map(|i| at[i])
             .collect();
         if extra.is_empty() {
-            return lengths;
+            return Ok(lengths);
         }
+        let before = lengths.len();
         lengths.extend(extra);
+        lengths.sort_by(|&a, &b| along(a).total_cmp(&along(b)));
+        lengths.dedup_by(|a, b| along(*a) == along(*b));
+        if lengths.len() == before {
+            // Found by the hostile suite: every dense point is a sample already and still
+            // farther than ε · lfs from itself by rounding (ε = 1e-300 looped forever).
+            return Err(SampleError::Parameter(format!(
+                "ε {eps} is finer than the curves can be sampled to in doubles"
+            )));
+        }
     }
 }
 
