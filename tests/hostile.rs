@@ -500,7 +500,7 @@ fn obj_errors_name_their_line_and_points_are_kept() {
         (
             "nan.obj",
             "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n",
-            "is not finite",
+            "OBJ line 2: vertex 2: \"v nan 0 0\" is not a finite position",
         ),
     ] {
         std::fs::write(dir.join(name), content).unwrap();
