@@ -28,7 +28,7 @@ pub(crate) fn incremental(points: &[Point], order: InsertionOrder) -> Built {
 pub(crate) fn by_edge_flips(points: &[Point]) -> Built {
     let mut order: Vec<u32> = (0..points.len() as u32).collect();
     order.sort_by(|&i, &j| lexicographic(points[i as usize], points[j as usize]));
-    let mut built = build_in_order(points, Plan::following(order), Flips::HullOnly);
+    let mut built = build_in_order(points, Plan::following(points, order), Flips::HullOnly);
     if let Some((mesh, vertex_edge)) = built.mesh.as_mut() {
         flip_until_legal(mesh);
         // Flips move origins between half-edge slots: note the outgoing edges afresh.
@@ -45,14 +45,16 @@ pub(crate) fn by_edge_flips(points: &[Point]) -> Built {
 /// triangle of the plan's near point. Internally vertex `k` is the `k`-th point inserted,
 /// so points touched one after the other sit side by side in memory.
 fn build_in_order(points: &[Point], plan: Plan, flips: Flips) -> Built {
-    let Plan { mut order, near } = plan;
-    let ordered: Vec<Point> = order.iter().map(|&i| points[i as usize]).collect();
+    let Plan {
+        mut order,
+        points: mut ordered,
+        near,
+    } = plan;
     let Some([second, third]) = initial_triangle(&ordered) else {
         return collinear(points);
     };
     // Bring the first triangle's corners to the front; the points they displace are
     // inserted later like any other.
-    let mut ordered = ordered;
     let swaps = [(1, second), (2, third)];
     for (slot, from) in swaps {
         order.swap(slot, from);

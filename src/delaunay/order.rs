@@ -41,6 +41,8 @@ impl Default for InsertionOrder {
 pub(crate) struct Plan {
     /// The input indices in insertion order.
     pub(crate) order: Vec<u32>,
+    /// The points in insertion order: `points[k]` is the input's `order[k]`.
+    pub(crate) points: Vec<Point>,
     /// `near[k] < k` (for `k ≥ 1`): the insertion position of a point near point `k` that
     /// is inserted before it, where the walk locating point `k` starts.
     pub(crate) near: Vec<u32>,
@@ -48,12 +50,23 @@ pub(crate) struct Plan {
 
 impl Plan {
     /// Each walk starts from the point inserted just before.
-    pub(crate) fn following(order: Vec<u32>) -> Plan {
+    pub(crate) fn following(points: &[Point], order: Vec<u32>) -> Plan {
         let near = (0..order.len() as u32)
             .map(|k| k.saturating_sub(1))
             .collect();
-        Plan { order, near }
+        Plan {
+            points: gather(points, &order),
+            order,
+            near,
+        }
     }
+}
+
+/// `points[i]` for every `i` of `indices`, in that order.
+fn gather(points: &[Point], indices: &[u32]) -> Vec<Point> {
+    let mut gathered = vec![[0.0; 2]; indices.len()];
+    parallel::fill(&mut gathered, |k| points[indices[k] as usize]);
+    gathered
 }
 
 impl InsertionOrder {
@@ -66,11 +79,11 @@ impl InsertionOrder {
     /// The insertion order with the walks' starts.
     pub(crate) fn plan(self, points: &[Point]) -> Plan {
         match self {
-            InsertionOrder::Input => Plan::following((0..points.len() as u32).collect()),
+            InsertionOrder::Input => Plan::following(points, (0..points.len() as u32).collect()),
             InsertionOrder::Random { seed } => {
                 let mut order: Vec<u32> = (0..points.len() as u32).collect();
                 order.shuffle(&mut StdRng::seed_from_u64(seed));
-                Plan::following(order)
+                Plan::following(points, order)
             }
             InsertionOrder::Brio { seed } => brio(points, seed),
         }
@@ -114,12 +127,14 @@ fn brio(points: &[Point], seed: u64) -> Plan {
         .map(|_| (ROUNDS - rng.next_u64().trailing_zeros().min(ROUNDS)) as u8)
         .collect();
     let curve = grid_curve(points).unwrap_or_else(|| adaptive_curve(points));
-    by_rounds(points, &curve, &rounds)
+    by_rounds(&gather(points, &curve), &curve, &rounds)
 }
 
-/// Splits the `curve` (input indices along a Hilbert curve) into rounds, each in curve
-/// order, and picks each point's walk start (see [`brio`]).
-fn by_rounds(points: &[Point], curve: &[u32], rounds: &[u8]) -> Plan {
+/// Splits the `curve` (input indices along a Hilbert curve, and their points in that
+/// order) into rounds, each in curve order, and picks each point's walk start (see
+/// [`brio`]). Everything is read along the curve, none of it gathered from the input
+/// again: on shuffled input each such gather would be a cache miss per point.
+fn by_rounds(along: &[Point], curve: &[u32], rounds: &[u8]) -> Plan {
     let n = curve.len();
     let mut fill = [0u32; ROUNDS as usize + 2];
     for &r in rounds {
@@ -131,10 +146,13 @@ fn by_rounds(points: &[Point], curve: &[u32], rounds: &[u8]) -> Plan {
     // position[g]: the insertion position of the g-th point along the curve.
     let mut position = vec![0u32; n];
     let mut order = vec![0u32; n];
+    let mut points = vec![[0.0; 2]; n];
     for (g, &i) in curve.iter().enumerate() {
         let r = usize::from(rounds[i as usize]);
+        let k = fill[r] as usize;
         position[g] = fill[r];
-        order[fill[r] as usize] = i;
+        order[k] = i;
+        points[k] = along[g];
         fill[r] += 1;
     }
     // before[g]: the last curve position before g of a round no later than g's.
@@ -147,8 +165,8 @@ fn by_rounds(points: &[Point], curve: &[u32], rounds: &[u8]) -> Plan {
     }
     let mut near = vec![0u32; n];
     let mut next = [u32::MAX; ROUNDS as usize + 1];
-    let distance = |g: u32, i: u32| {
-        let (a, b) = (points[curve[g as usize] as usize], points[i as usize]);
+    let distance = |g: u32, h: usize| {
+        let (a, b) = (along[g as usize], along[h]);
         (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
     };
     for (g, &i) in curve.iter().enumerate().rev() {
@@ -159,13 +177,17 @@ fn by_rounds(points: &[Point], curve: &[u32], rounds: &[u8]) -> Plan {
             (u32::MAX, u32::MAX) => g as u32,
             (b, u32::MAX) => b,
             (u32::MAX, a) => a,
-            (b, a) if distance(a, i) < distance(b, i) => a,
+            (b, a) if distance(a, g) < distance(b, g) => a,
             (b, _) => b,
         };
         near[position[g] as usize] = position[start as usize];
         next[r + 1..].fill(g as u32);
     }
-    Plan { order, near }
+    Plan {
+        order,
+        points,
+        near,
+    }
 }
 
 /// The points along the Hilbert curve of the fixed grid, by one sort of keys
