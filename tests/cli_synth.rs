@@ -61,7 +61,7 @@ fn epsilon_sample_with_truth_reads_back() {
         "300",
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
-    let read = outliner::io::text::read_path(&points).unwrap();
+    let read = outliner::io::input::read_path(&points, &Default::default()).unwrap();
     let truth: Value = serde_json::from_str(&std::fs::read_to_string(&truth).unwrap()).unwrap();
     let n = read.points.len();
     assert!(n > 50);

@@ -520,21 +520,32 @@ fn obj_errors_name_their_line_and_points_are_kept() {
 #[test]
 fn endless_standard_input_ends_with_an_error_naming_it() {
     let dir = scratch("endless");
-    for (feed, format) in [
-        ("yes 1 2", "text"),
-        ("yes '[1,2],'", "geojson"),
-        ("cat /dev/zero", "text"),
+    // Text is read line by line into the points: endless points end at the point budget,
+    // an endless line (or anything else) at the byte limit.
+    for (feed, format, error) in [
+        (
+            "yes 1 2",
+            "text",
+            "1001 points is more than the point budget of 1000",
+        ),
+        ("yes '[1,2],'", "geojson", "the input is longer than"),
+        ("cat /dev/zero", "text", "the input is longer than"),
+        ("yes '# comment'", "text", "the input is longer than"),
     ] {
         let args = ["hull", "-", "--format", format, "--max-points", "1000"];
         let out = run_fed(&dir, feed, &args);
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(!out.status.success(), "{feed}: {err}");
         assert!(
-            err.starts_with("outliner: error: <stdin>: the input is longer than"),
+            err.starts_with(&format!("outliner: error: <stdin>: {error}")),
             "{feed}: {err}"
         );
         assert!(err.contains("--max-points"), "{feed}: {err}");
     }
+    // Without --format, text is told from its first lines and read the same way.
+    let out = run_fed(&dir, "yes 1 2", &["hull", "-", "--max-points", "1000"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("1001 points is more than"), "{err}");
     // A file that never ends is refused the same way (its size says nothing).
     let args = [
         "hull",

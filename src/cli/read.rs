@@ -4,8 +4,9 @@ use super::error::CliError;
 use super::progress;
 use super::{InputFormat, RunArgs};
 use outliner::io::budget::PointBudget;
-use outliner::io::input::{self, InputError, InputFormat as Format, InputOptions, InputPoints};
+use outliner::io::input::{InputError, InputFormat as Format, InputOptions, InputPoints};
 use outliner::io::raster::{Foreground, ImageOptions, PixelMode};
+use outliner::io::source::Source;
 use outliner::io::text::{self, TextError};
 
 /// The input as error messages and reports name it: its path, or `<stdin>` for `-`.
@@ -43,7 +44,7 @@ fn given_format(args: &RunArgs) -> Option<Format> {
 }
 
 /// Reads the points of `args.input` (`-` is standard input) in the format `--format`
-/// names, or the one its content shows ([`input::detect_format`]), with the input options
+/// names, or the one its content shows ([`Source::format`]), with the input options
 /// of `args`; an image gives `pixels` unless `--pixels` says otherwise. Returns the points
 /// with the format. An option that does not apply to the input's format is an error.
 pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, Format), CliError> {
@@ -58,18 +59,18 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
     let budget = args
         .max_points
         .map_or_else(PointBudget::default, PointBudget::new);
-    let bytes = if stdin {
-        input::read_within(std::io::stdin().lock(), &shown, budget)
+    let mut source = if stdin {
+        Source::stdin(budget)
     } else {
-        input::read_file_within(path, &shown, budget)
+        Source::open(path, budget)
     }?;
-    let file = (!stdin).then_some(path);
-    let blank = bytes.iter().all(u8::is_ascii_whitespace);
     let format = match given_format(args) {
         Some(format) => format,
-        // Nothing to tell a format by: with --allow-empty, no points of text.
-        None if blank && args.allow_empty => Format::Text,
-        None => input::detect_format(&bytes, &shown, file)?,
+        None => match source.format() {
+            // Nothing to tell a format by: with --allow-empty, no points of text.
+            Err(_) if args.allow_empty && source.is_blank() => Format::Text,
+            format => format?,
+        },
     };
     let mesh_options = [
         ("--plane", args.plane.is_some()),
@@ -152,7 +153,8 @@ pub fn read_input(args: &RunArgs, pixels: PixelMode) -> Result<(InputPoints, For
             keep: args.group_by.iter().cloned().collect(),
         },
     };
-    let read = input::read_from(&bytes, &shown, file, format, &options)
+    let read = source
+        .read(format, &options)
         .map_err(|error| as_group_by_error(args, error))?;
     for warning in &read.warnings {
         progress::warn(&format!("{shown}: {warning}"));

@@ -5,7 +5,7 @@ use super::atomic::{Staged, check_outputs};
 use super::error::CliError;
 use super::targets::extension;
 use outliner::io::budget::PointBudget;
-use outliner::io::input::read_file_within;
+use outliner::io::source::Source;
 use outliner::io::{svg, text};
 use outliner::render::{Scene, png};
 use outliner::synth::sample::{CurveSampling, Sample, sample_curves, sample_region};
@@ -91,7 +91,7 @@ fn shape_of(args: &SampleArgs) -> Result<Shape, CliError> {
     if let Some(path) = &args.svg {
         let shown = path.display().to_string();
         // Bounded like every input: `--svg /dev/zero` is an error, not all the memory.
-        let bytes = read_file_within(path, &shown, PointBudget::default())?;
+        let bytes = Source::open(path, PointBudget::default())?.into_bytes()?;
         let text = String::from_utf8(bytes).map_err(|_| CliError::Svg {
             path: shown.clone(),
             error: outliner::synth::svg::SvgError::Xml("not UTF-8 text".into()),

@@ -36,7 +36,8 @@ use super::detect::Detected;
 use super::geojson_read::{self, GeoJsonError, Locations};
 use super::mesh::{self, Mesh, MeshError, MeshPart, Plane, SlicePlane};
 use super::raster::{ImageError, ImageOptions, ImageRead};
-use super::text::{self, TextError, TextPoints};
+use super::source::Source;
+use super::text::{self, LineNumbers, TextError, TextPoints};
 use crate::geometry::Point;
 use std::fmt;
 use std::path::Path;
@@ -295,8 +296,8 @@ enum Origins {
     /// Not recorded (images, cuts: their points are computed and always in range).
     #[default]
     None,
-    /// Text: the line of each point.
-    Lines(Vec<usize>),
+    /// Text and WKT: the line of each point.
+    Lines(LineNumbers),
     /// GeoJSON: the location of each point.
     Json(Locations),
     /// A projected mesh: point `i` is vertex `i`.
@@ -369,7 +370,7 @@ impl InputPoints {
         }
         match &self.origins {
             Origins::None | Origins::Image(_) => None,
-            Origins::Lines(lines) => lines.get(index).map(|&l| Origin::Line(l)),
+            Origins::Lines(lines) => lines.get(index).map(Origin::Line),
             Origins::Json(locations) => locations.get(index).map(Origin::Place),
             Origins::Vertices(parts) => Some(Origin::Place(mesh::part_origin(parts, index))),
             #[cfg(feature = "gis")]
@@ -403,7 +404,7 @@ impl InputPoints {
             kept.iter().filter_map(|&i| v.get(i).copied()).collect()
         }
         let origins = match &self.origins {
-            Origins::Lines(lines) => Origins::Lines(rows(lines, kept)),
+            Origins::Lines(lines) => Origins::Lines(lines.pick(kept)),
             Origins::Json(locations) => Origins::Json(locations.pick(kept)),
             #[cfg(feature = "gis")]
             Origins::Records(records) => Origins::Records(rows(records, kept)),
@@ -660,13 +661,16 @@ pub enum InputError {
 /// assert!(err.to_string().starts_with("no/such/mask.png: "));
 /// ```
 pub fn read_path(path: &Path, options: &InputOptions) -> Result<InputPoints, InputError> {
-    let input = path.display().to_string();
-    let bytes = read_file_within(path, &input, options.budget)?;
+    read_source(Source::open(path, options.budget)?, options)
+}
+
+/// The points of an opened source, in `options.format` or the one its content says.
+fn read_source(mut source: Source, options: &InputOptions) -> Result<InputPoints, InputError> {
     let format = match options.format {
         Some(format) => format,
-        None => detected(&bytes, &input, Some(path))?,
+        None => source.format()?,
     };
-    read_from(&bytes, &input, Some(path), format, options)
+    source.read(format, options)
 }
 
 /// Reads `bytes` in `format`, bytes that came from the file `path` when given (a glTF's
@@ -725,7 +729,7 @@ fn detected(bytes: &[u8], input: &str, path: Option<&Path>) -> Result<InputForma
 }
 
 /// `read` unless it has no points and the options do not allow that, within the budget.
-fn checked(
+pub(crate) fn checked(
     read: InputPoints,
     input: &str,
     format: InputFormat,
@@ -759,87 +763,7 @@ fn checked(
 /// # }
 /// ```
 pub fn read_stdin(options: &InputOptions) -> Result<InputPoints, InputError> {
-    let bytes = read_within(std::io::stdin().lock(), text::STDIN_NAME, options.budget)?;
-    let format = match options.format {
-        Some(format) => format,
-        None => detected(&bytes, text::STDIN_NAME, None)?,
-    };
-    read_bytes(&bytes, text::STDIN_NAME, None, format, options)
-}
-
-/// The bytes of `reader` to its end, at most [`PointBudget::max_bytes`] of them: a
-/// longer input (one that never ends) is an error naming `input`, not a machine out of
-/// memory.
-///
-/// # Errors
-/// [`InputError::Io`] when reading fails, [`InputError::TooLong`] past the limit.
-///
-/// # Example
-/// ```
-/// use outliner::io::budget::PointBudget;
-/// use outliner::io::input::read_within;
-/// let endless = std::io::repeat(b'1');
-/// let err = read_within(endless, "<stdin>", PointBudget::new(10)).unwrap_err();
-/// assert!(err.to_string().starts_with("<stdin>: the input is longer than 67110144 bytes"));
-/// assert_eq!(read_within(&b"0 0\n"[..], "p.txt", PointBudget::new(1)).unwrap(), b"0 0\n");
-/// ```
-pub fn read_within(
-    reader: impl std::io::Read,
-    input: &str,
-    budget: PointBudget,
-) -> Result<Vec<u8>, InputError> {
-    use std::io::Read;
-    let max_bytes = budget.max_bytes();
-    let mut bytes = Vec::new();
-    reader
-        .take(max_bytes.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(|error| InputError::Io {
-            input: input.to_owned(),
-            error,
-        })?;
-    if u64::try_from(bytes.len()).unwrap_or(u64::MAX) > max_bytes {
-        return Err(too_long(input, budget));
-    }
-    Ok(bytes)
-}
-
-/// The bytes of the file at `path`, as [`read_within`]; a regular file longer than the
-/// limit is refused by its size, before it is read.
-///
-/// # Errors
-/// As [`read_within`].
-///
-/// # Example
-/// ```
-/// use outliner::io::budget::PointBudget;
-/// use outliner::io::input::read_file_within;
-/// let err = read_file_within("no/such/p.txt".as_ref(), "no/such/p.txt", PointBudget::default());
-/// assert!(err.unwrap_err().to_string().starts_with("no/such/p.txt: "));
-/// ```
-pub fn read_file_within(
-    path: &Path,
-    input: &str,
-    budget: PointBudget,
-) -> Result<Vec<u8>, InputError> {
-    let io_error = |error| InputError::Io {
-        input: input.to_owned(),
-        error,
-    };
-    let file = std::fs::File::open(path).map_err(io_error)?;
-    let metadata = file.metadata().map_err(io_error)?;
-    if metadata.is_file() && metadata.len() > budget.max_bytes() {
-        return Err(too_long(input, budget));
-    }
-    read_within(file, input, budget)
-}
-
-fn too_long(input: &str, budget: PointBudget) -> InputError {
-    InputError::TooLong {
-        input: input.to_owned(),
-        max_bytes: budget.max_bytes(),
-        max_points: budget.max(),
-    }
+    read_source(Source::stdin(options.budget)?, options)
 }
 
 /// Reads points from an input's bytes in `format`; `input` names it in errors and `base`
@@ -923,7 +847,7 @@ fn read_wkt(bytes: &[u8], input: &str) -> Result<InputPoints, InputError> {
     let read = super::wkt_read::parse(text).map_err(wkt_error)?;
     Ok(InputPoints {
         points: read.points,
-        origins: Origins::Lines(read.lines),
+        origins: Origins::Lines(read.lines.into_iter().collect()),
         crs: read.crs,
         ..InputPoints::default()
     })

@@ -6,7 +6,8 @@
 //! - [`geojson`], [`wkt`]: polygons and curves for GIS tools;
 //! - [`csv`], [`obj`]: edges and lines for spreadsheets and 3D tools.
 //!
-//! Inputs besides text, all through [`input`] (the format follows the extension):
+//! Inputs besides text, all through [`input`] and its bounded [`source`] (the format follows
+//! the content):
 //! [`geojson_read`] (positions of any geometry), [`mesh`] (projection and cross-sections
 //! of triangle meshes) read by [`obj_read`] and [`gltf_read`] (feature `mesh`), and
 //! [`raster`] (thresholded image pixels; decoding needs feature `raster`).
@@ -50,6 +51,7 @@ pub mod raster;
 pub mod shapefile_read;
 #[cfg(feature = "gis")]
 pub mod shapefile_write;
+pub mod source;
 pub mod svg;
 pub mod text;
 pub mod wkt;

@@ -15,7 +15,7 @@
 //! let input = "x,y\n# a comment\n0,0\n1.5, 2  # trailing comment\n\n3 4 9.0\n";
 //! let read = text::parse(input, "points.txt")?;
 //! assert_eq!(read.points, [[0.0, 0.0], [1.5, 2.0], [3.0, 4.0]]);
-//! assert_eq!(read.lines, [3, 4, 6]); // the 1-based line of each point
+//! assert_eq!(read.lines.to_vec(), [3, 4, 6]); // the 1-based line of each point
 //!
 //! let err = text::parse("0 0\n1.5 abc\n", "points.txt").unwrap_err();
 //! assert_eq!(err.to_string(), r#"points.txt:2: expected two numbers, found "1.5 abc""#);
@@ -27,10 +27,9 @@ use super::attributes::{Attributes, Field, Values};
 use super::budget::{BudgetError, PointBudget};
 use super::echo::echo;
 use crate::geometry::Point;
-use std::io::Read;
-use std::path::Path;
+use std::io::BufRead;
 
-/// The name [`read_stdin`] gives standard input in errors.
+/// The name standard input has in errors.
 pub const STDIN_NAME: &str = "<stdin>";
 
 /// Points read from text, with the line each came from.
@@ -40,7 +39,7 @@ pub struct TextPoints {
     pub points: Vec<Point>,
     /// The 1-based line number of each point, parallel to `points`: for error messages
     /// about point `i` that should name the line.
-    pub lines: Vec<usize>,
+    pub lines: LineNumbers,
     /// The header line that was skipped, if any: its 1-based number and its content.
     pub header: Option<(usize, String)>,
     /// Whether the header named the coordinates longitude and latitude.
@@ -58,7 +57,102 @@ impl TextPoints {
     /// assert_eq!(read.line_of(2), None);
     /// ```
     pub fn line_of(&self, index: usize) -> Option<usize> {
-        self.lines.get(index).copied()
+        self.lines.get(index)
+    }
+}
+
+/// The 1-based line of each of a list of points, kept as runs of points on consecutive
+/// lines (or on one line), so that a file with a point on every line costs a few words,
+/// not a number per point.
+///
+/// ```
+/// use outliner::io::text::LineNumbers;
+/// let lines: LineNumbers = [3, 4, 5, 9, 9, 9, 12].into_iter().collect();
+/// assert_eq!(lines.len(), 7);
+/// assert_eq!((lines.get(2), lines.get(4), lines.get(6), lines.get(7)), (Some(5), Some(9), Some(12), None));
+/// assert_eq!(lines.to_vec(), [3, 4, 5, 9, 9, 9, 12]);
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct LineNumbers {
+    /// Each run: its first point's index, that point's line, and the step from one point's
+    /// line to the next's (1: consecutive lines, 0: one line), increasing by index.
+    runs: Vec<Run>,
+    /// How many points have a line.
+    len: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Run {
+    index: usize,
+    line: usize,
+    step: usize,
+}
+
+impl LineNumbers {
+    /// Adds the line of the next point.
+    pub fn push(&mut self, line: usize) {
+        let index = self.len;
+        self.len += 1;
+        if let Some(run) = self.runs.last_mut() {
+            let count = index - run.index;
+            if count == 1 && (line == run.line || line == run.line + 1) {
+                run.step = line - run.line;
+                return;
+            }
+            if run.line + count * run.step == line && count > 1 {
+                return;
+            }
+        }
+        self.runs.push(Run {
+            index,
+            line,
+            step: 1,
+        });
+    }
+
+    /// The line of point `index`, if there is such a point.
+    pub fn get(&self, index: usize) -> Option<usize> {
+        if index >= self.len {
+            return None;
+        }
+        let run = self.runs[self.runs.partition_point(|r| r.index <= index) - 1];
+        Some(run.line + (index - run.index) * run.step)
+    }
+
+    /// How many points have a line.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether no point has a line.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Every point's line, in order.
+    pub fn to_vec(&self) -> Vec<usize> {
+        (0..self.len).filter_map(|i| self.get(i)).collect()
+    }
+
+    /// The lines of the points `kept` (indices, increasing): point `k` of the result is
+    /// point `kept[k]` here.
+    ///
+    /// ```
+    /// let lines: outliner::io::text::LineNumbers = (1..=5).collect();
+    /// assert_eq!(lines.pick(&[0, 3, 4]).to_vec(), [1, 4, 5]);
+    /// ```
+    pub fn pick(&self, kept: &[usize]) -> LineNumbers {
+        kept.iter().filter_map(|&i| self.get(i)).collect()
+    }
+}
+
+impl FromIterator<usize> for LineNumbers {
+    fn from_iter<I: IntoIterator<Item = usize>>(lines: I) -> LineNumbers {
+        let mut numbers = LineNumbers::default();
+        for line in lines {
+            numbers.push(line);
+        }
+        numbers
     }
 }
 
@@ -235,32 +329,97 @@ pub fn parse_columns(
     budget: PointBudget,
     columns: &Columns,
 ) -> Result<TextPoints, TextError> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut read = TextPoints {
-        points: Vec::with_capacity(text.len() / 16),
-        lines: Vec::with_capacity(text.len() / 16),
-        ..TextPoints::default()
+    read_columns(text.as_bytes(), input, budget, columns)
+}
+
+/// Reads text points line by line from `reader` as [`parse_columns`], straight into the
+/// point array: the text is never held whole, one line at a time. `input` names the
+/// source in errors. The reader is read to its end; bound it (as
+/// [`Source`](super::source::Source) does) when it may never end.
+///
+/// # Errors
+/// As [`parse_columns`], [`TextError::NotUtf8`] for a line that is not UTF-8, and
+/// [`TextError::Io`] when reading fails.
+///
+/// # Example
+/// ```
+/// use outliner::io::budget::PointBudget;
+/// use outliner::io::text::{read_columns, Columns};
+/// let file = std::io::Cursor::new(b"x y\n1 2\n\n3 4\n");
+/// let read = read_columns(file, "p.txt", PointBudget::default(), &Columns::default()).unwrap();
+/// assert_eq!(read.points, [[1.0, 2.0], [3.0, 4.0]]);
+/// assert_eq!(read.line_of(1), Some(4));
+/// let err = read_columns(&b"1 2\n3 \xff\n"[..], "p.txt", PointBudget::default(), &Columns::default());
+/// assert_eq!(err.unwrap_err().to_string(), "p.txt:2: not UTF-8 text");
+/// ```
+pub fn read_columns(
+    mut reader: impl BufRead,
+    input: &str,
+    budget: PointBudget,
+    columns: &Columns,
+) -> Result<TextPoints, TextError> {
+    let mut lines = Lines {
+        input,
+        budget,
+        columns,
+        read: TextPoints::default(),
+        chosen: None,
+        kept: vec![Vec::new(); columns.keep.len()],
     };
-    let mut seen_content = false;
-    // The coordinates' columns (0-based) and the kept ones, once known; `None` until the
-    // first content line, and `free` when the default two (or three) columns apply.
-    let mut chosen: Option<Chosen> = None;
-    let mut kept: Vec<Vec<String>> = vec![Vec::new(); columns.keep.len()];
-    for (k, raw) in text.lines().enumerate() {
-        let line = k + 1;
+    let mut buffer = Vec::new();
+    for line in 1.. {
+        buffer.clear();
+        let read = reader
+            .read_until(b'\n', &mut buffer)
+            .map_err(|error| TextError::Io {
+                input: input.to_owned(),
+                error,
+            })?;
+        if read == 0 {
+            break;
+        }
+        let mut bytes = buffer.strip_suffix(b"\n").unwrap_or(&buffer);
+        bytes = bytes.strip_suffix(b"\r").unwrap_or(bytes);
+        if line == 1 {
+            bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+        }
+        let raw = std::str::from_utf8(bytes).map_err(|_| TextError::NotUtf8 {
+            input: input.to_owned(),
+            line,
+        })?;
+        lines.line(line, raw)?;
+    }
+    Ok(lines.finish())
+}
+
+/// The state of reading text points one line after another.
+struct Lines<'a> {
+    input: &'a str,
+    budget: PointBudget,
+    columns: &'a Columns,
+    read: TextPoints,
+    /// The coordinates' columns (0-based) and the kept ones, once known; `None` until the
+    /// first content line, and `free` when the default two (or three) columns apply.
+    chosen: Option<Chosen>,
+    /// The kept columns' values so far, one list per kept column.
+    kept: Vec<Vec<String>>,
+}
+
+impl Lines<'_> {
+    /// Reads line `line` (1-based), its end of line removed.
+    fn line(&mut self, line: usize, raw: &str) -> Result<(), TextError> {
+        let input = self.input;
         let content = match raw.find('#') {
             Some(at) => &raw[..at],
             None => raw,
         }
         .trim();
         if content.is_empty() {
-            continue;
+            return Ok(());
         }
-        let first_content = !seen_content;
-        seen_content = true;
         let fields = split(content);
-        if first_content && is_header(content) {
-            read.header = Some((line, echo(content)));
+        if self.chosen.is_none() && is_header(content) {
+            self.read.header = Some((line, echo(content)));
             let names: Vec<String> = fields.iter().map(|f| normalized(f)).collect();
             let header_error = |message: String| TextError::Header {
                 input: input.to_owned(),
@@ -268,7 +427,8 @@ pub fn parse_columns(
                 header: echo(content),
                 message,
             };
-            if let Some(missing) = columns
+            if let Some(missing) = self
+                .columns
                 .keep
                 .iter()
                 .find(|k| !names.contains(&normalized(k)))
@@ -280,14 +440,16 @@ pub fn parse_columns(
                     names: echo(&fields.join(", ")),
                 });
             }
-            let picked = pick(&names, columns).map_err(header_error)?;
-            read.geographic = picked.geographic;
-            chosen = Some(picked);
-            continue;
+            let picked = pick(&names, self.columns).map_err(header_error)?;
+            self.read.geographic = picked.geographic;
+            self.chosen = Some(picked);
+            return Ok(());
         }
-        let chosen = match &mut chosen {
+        let chosen = match &mut self.chosen {
             Some(chosen) => chosen,
-            None => chosen.insert(Chosen::without_header(columns, input)?),
+            None => self
+                .chosen
+                .insert(Chosen::without_header(self.columns, input)?),
         };
         let field = |i: usize| fields.get(i).copied();
         let not_numbers = || TextError::NotNumbers {
@@ -329,30 +491,38 @@ pub fn parse_columns(
             }
             xy[slot] = value;
         }
-        if read.points.len() as u64 >= budget.max() {
-            budget.check(input, read.points.len() as u64 + 1)?;
+        let read = &mut self.read;
+        if read.points.len() as u64 >= self.budget.max() {
+            self.budget.check(input, read.points.len() as u64 + 1)?;
         }
-        for (values, &column) in kept.iter_mut().zip(&chosen.keep) {
+        for (values, &column) in self.kept.iter_mut().zip(&chosen.keep) {
             values.push(field(column).unwrap_or_default().to_owned());
         }
         read.points.push(xy);
         read.lines.push(line);
+        Ok(())
     }
-    if !columns.keep.is_empty() {
-        read.attributes = Attributes {
-            fields: columns
-                .keep
-                .iter()
-                .zip(kept)
-                .map(|(name, values)| Field {
-                    name: name.clone(),
-                    values: Values::from_text(values),
-                })
-                .collect(),
-            record_of: None,
-        };
+
+    /// The points read, with the kept columns as attributes.
+    fn finish(self) -> TextPoints {
+        let mut read = self.read;
+        if !self.columns.keep.is_empty() {
+            read.attributes = Attributes {
+                fields: self
+                    .columns
+                    .keep
+                    .iter()
+                    .zip(self.kept)
+                    .map(|(name, values)| Field {
+                        name: name.clone(),
+                        values: Values::from_text(values),
+                    })
+                    .collect(),
+                record_of: None,
+            };
+        }
+        read
     }
-    Ok(read)
 }
 
 /// The fields of a line: split at commas if it has one (empty fields kept), else at
@@ -568,54 +738,7 @@ pub fn parse_bytes_columns(
     budget: PointBudget,
     columns: &Columns,
 ) -> Result<TextPoints, TextError> {
-    match std::str::from_utf8(bytes) {
-        Ok(text) => parse_columns(text, input, budget, columns),
-        Err(e) => {
-            let valid = &bytes[..e.valid_up_to()];
-            let line = 1 + valid.iter().filter(|&&b| b == b'\n').count();
-            Err(TextError::NotUtf8 {
-                input: input.to_owned(),
-                line,
-            })
-        }
-    }
-}
-
-/// Reads text points from a file; errors name the file as given.
-///
-/// # Errors
-/// [`TextError::Io`] when the file cannot be read, or any error of [`parse_bytes`].
-///
-/// # Example
-/// ```
-/// use outliner::io::text::read_path;
-/// let err = read_path("no/such/points.txt").unwrap_err();
-/// assert!(err.to_string().starts_with("no/such/points.txt: "));
-/// ```
-pub fn read_path(path: impl AsRef<Path>) -> Result<TextPoints, TextError> {
-    let path = path.as_ref();
-    let input = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|error| TextError::Io {
-        input: input.clone(),
-        error,
-    })?;
-    parse_bytes(&bytes, &input)
-}
-
-/// Reads text points from standard input, to its end; errors name it `<stdin>`.
-///
-/// # Errors
-/// As [`read_path`].
-pub fn read_stdin() -> Result<TextPoints, TextError> {
-    let mut bytes = Vec::new();
-    std::io::stdin()
-        .lock()
-        .read_to_end(&mut bytes)
-        .map_err(|error| TextError::Io {
-            input: STDIN_NAME.to_owned(),
-            error,
-        })?;
-    parse_bytes(&bytes, STDIN_NAME)
+    read_columns(bytes, input, budget, columns)
 }
 
 /// Writes points as text, one `x y` line each, with Rust's shortest round-trip formatting

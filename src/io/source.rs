@@ -1,0 +1,316 @@
+//! An input opened for reading, bounded by its point budget: the one path every input
+//! (a file, standard input) is read through.
+//!
+//! A [`Source`] reads the input's first bytes to tell its format. Text is then read line
+//! by line straight into the point array ([`text::read_columns`]), so the text is never
+//! held whole; every other format is read whole into memory first, as its reader needs.
+//! Either way at most [`PointBudget::max_bytes`] bytes are read: an input that never ends
+//! (a pipe, `/dev/zero`) is refused at that size ([`InputError::TooLong`]), and a regular
+//! file longer than that before it is read.
+//!
+//! ```
+//! use outliner::io::budget::PointBudget;
+//! use outliner::io::input::{InputFormat, InputOptions};
+//! use outliner::io::source::Source;
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let mut source = Source::from_reader(&b"0 0\n1 2\n"[..], "p.txt", PointBudget::default())?;
+//! assert_eq!(source.format()?, InputFormat::Text);
+//! let read = source.read(InputFormat::Text, &InputOptions::default())?;
+//! assert_eq!(read.points, [[0.0, 0.0], [1.0, 2.0]]);
+//!
+//! let endless = std::io::repeat(b'1');
+//! let mut source = Source::from_reader(endless, "<stdin>", PointBudget::new(10))?;
+//! let err = source.format().unwrap_err();
+//! assert!(err.to_string().starts_with("<stdin>: the input is longer than 67110144 bytes"));
+//! # Ok(())
+//! # }
+//! ```
+
+use super::budget::PointBudget;
+use super::detect::{Detected, detect};
+use super::input::{self, InputError, InputFormat, InputOptions, InputPoints};
+use super::text;
+use std::io::{BufReader, Read};
+use std::path::{Path, PathBuf};
+
+/// How many bytes are read to tell the format before text is streamed.
+const HEAD_BYTES: u64 = 64 << 10;
+
+/// An opened input: its name, the bytes read so far, and the rest, read on demand up to
+/// the budget's byte limit.
+pub struct Source {
+    /// The input as errors name it: its path, or `<stdin>`.
+    input: String,
+    /// The file, when the input is one (a shapefile's `.dbf` and `.prj` are beside it).
+    path: Option<PathBuf>,
+    budget: PointBudget,
+    /// The first bytes (all of them once the input is read to its end).
+    head: Vec<u8>,
+    /// The unread rest, limited to one byte more than the budget allows (so that reading
+    /// that byte tells an input too long); `None` once read to its end.
+    rest: Option<std::io::Take<Box<dyn Read>>>,
+}
+
+impl Source {
+    /// Opens the file at `path`; errors name it as given. A regular file longer than the
+    /// budget's byte limit is refused by its size, before it is read.
+    ///
+    /// # Errors
+    /// [`InputError::Io`] when it cannot be opened or read, [`InputError::TooLong`].
+    ///
+    /// # Example
+    /// ```
+    /// use outliner::io::{budget::PointBudget, source::Source};
+    /// let err = Source::open("no/such/p.txt".as_ref(), PointBudget::default()).err().unwrap();
+    /// assert!(err.to_string().starts_with("no/such/p.txt: "));
+    /// ```
+    pub fn open(path: &Path, budget: PointBudget) -> Result<Source, InputError> {
+        let input = path.display().to_string();
+        let io_error = |error| InputError::Io {
+            input: input.clone(),
+            error,
+        };
+        let file = std::fs::File::open(path).map_err(io_error)?;
+        let metadata = file.metadata().map_err(io_error)?;
+        if metadata.is_file() && metadata.len() > budget.max_bytes() {
+            return Err(too_long(&input, budget));
+        }
+        let mut source = Source::from_reader(file, &input, budget)?;
+        source.path = Some(path.to_owned());
+        Ok(source)
+    }
+
+    /// Standard input, named `<stdin>` in errors.
+    ///
+    /// # Errors
+    /// As [`Source::from_reader`].
+    pub fn stdin(budget: PointBudget) -> Result<Source, InputError> {
+        Source::from_reader(std::io::stdin().lock(), text::STDIN_NAME, budget)
+    }
+
+    /// Any reader, named `input` in errors; its first bytes are read now.
+    ///
+    /// # Errors
+    /// [`InputError::Io`] when reading fails, [`InputError::TooLong`] when even the first
+    /// bytes are over the limit.
+    pub fn from_reader(
+        reader: impl Read + 'static,
+        input: &str,
+        budget: PointBudget,
+    ) -> Result<Source, InputError> {
+        let reader: Box<dyn Read> = Box::new(reader);
+        let mut source = Source {
+            input: input.to_owned(),
+            path: None,
+            budget,
+            head: Vec::new(),
+            rest: Some(reader.take(budget.max_bytes().saturating_add(1))),
+        };
+        source.read_some(HEAD_BYTES)?;
+        Ok(source)
+    }
+
+    /// The input's name in errors: its path, or `<stdin>`.
+    pub fn name(&self) -> &str {
+        &self.input
+    }
+
+    /// Reads up to `count` more bytes onto the head (to the end when `u64::MAX`).
+    fn read_some(&mut self, count: u64) -> Result<(), InputError> {
+        let Some(rest) = &mut self.rest else {
+            return Ok(());
+        };
+        let before = self.head.len();
+        rest.by_ref()
+            .take(count)
+            .read_to_end(&mut self.head)
+            .map_err(|error| InputError::Io {
+                input: self.input.clone(),
+                error,
+            })?;
+        let read = u64::try_from(self.head.len() - before).unwrap_or(u64::MAX);
+        if rest.limit() == 0 {
+            return Err(too_long(&self.input, self.budget));
+        }
+        if read < count {
+            self.rest = None;
+        }
+        Ok(())
+    }
+
+    /// The format the input's content says ([`detect`], the file's extension where the
+    /// bytes do not tell). Text is told from the first bytes when they hold a whole line
+    /// of content; any other format is told from the whole input, which is then read.
+    ///
+    /// # Errors
+    /// [`InputError::Unreadable`] for an empty input or one in a format outliner does not
+    /// read; [`InputError::Io`] and [`InputError::TooLong`] while reading.
+    pub fn format(&mut self) -> Result<InputFormat, InputError> {
+        if self.rest.is_some()
+            && let Some(lines) = self.whole_lines()
+            && detect(lines, self.path.as_deref()) == Detected::Format(InputFormat::Text)
+        {
+            return Ok(InputFormat::Text);
+        }
+        self.read_some(u64::MAX)?;
+        match detect(&self.head, self.path.as_deref()) {
+            Detected::Format(format) => Ok(format),
+            Detected::Unreadable(what) => Err(InputError::Unreadable {
+                input: self.input.clone(),
+                what,
+            }),
+        }
+    }
+
+    /// The head up to its last new line, when it holds a line of content (not blank, not
+    /// a comment): enough to tell text by.
+    fn whole_lines(&self) -> Option<&[u8]> {
+        let end = self.head.iter().rposition(|&b| b == b'\n')?;
+        let lines = &self.head[..=end];
+        let content = lines.split(|&b| b == b'\n').any(|line| {
+            let line = line.trim_ascii();
+            !line.is_empty() && !line.starts_with(b"#")
+        });
+        content.then_some(lines)
+    }
+
+    /// Whether the input, read to its end, is empty or white space only.
+    pub fn is_blank(&self) -> bool {
+        self.rest.is_none() && self.head.iter().all(u8::is_ascii_whitespace)
+    }
+
+    /// The points of the input in `format`, with `options` (whose `format` and `budget`
+    /// are not looked at: the source's are used). Text is read line by line; other
+    /// formats whole.
+    ///
+    /// # Errors
+    /// As [`input::read_from`], and [`InputError::TooLong`] past the byte limit.
+    pub fn read(
+        mut self,
+        format: InputFormat,
+        options: &InputOptions,
+    ) -> Result<InputPoints, InputError> {
+        let options = &options.clone().with_budget(self.budget);
+        let rest = match (format, self.rest.take()) {
+            (InputFormat::Text, Some(rest)) => rest,
+            (_, rest) => {
+                self.rest = rest;
+                let bytes = self.into_bytes()?;
+                let path = self.path.as_deref();
+                return input::read_from(&bytes, &self.input, path, format, options);
+            }
+        };
+        let head = std::io::Cursor::new(std::mem::take(&mut self.head));
+        let mut reader = BufReader::with_capacity(1 << 16, head.chain(rest));
+        let read = text::read_columns(&mut reader, &self.input, self.budget, &options.columns);
+        if reader.into_inner().into_inner().1.limit() == 0 {
+            return Err(too_long(&self.input, self.budget));
+        }
+        input::checked(read?.into(), &self.input, format, options)
+    }
+
+    /// Every byte of the input.
+    ///
+    /// # Errors
+    /// [`InputError::Io`] when reading fails, [`InputError::TooLong`] past the limit.
+    pub fn into_bytes(&mut self) -> Result<Vec<u8>, InputError> {
+        self.read_some(u64::MAX)?;
+        Ok(std::mem::take(&mut self.head))
+    }
+}
+
+/// The error of an input longer than `budget` allows.
+fn too_long(input: &str, budget: PointBudget) -> InputError {
+    InputError::TooLong {
+        input: input.to_owned(),
+        max_bytes: budget.max_bytes(),
+        max_points: budget.max(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn source(bytes: &'static [u8]) -> Source {
+        Source::from_reader(bytes, "p.txt", PointBudget::default()).unwrap()
+    }
+
+    #[test]
+    fn text_longer_than_the_head_is_streamed_with_its_lines() {
+        let text: String = (0..20_000).map(|i| format!("{i} {}\n", i % 7)).collect();
+        let text: &'static [u8] =
+            Box::leak(format!("# points\n{text}").into_bytes().into_boxed_slice());
+        let mut s = source(text);
+        assert!(s.rest.is_some(), "longer than the head");
+        assert_eq!(s.format().unwrap(), InputFormat::Text);
+        let read = s.read(InputFormat::Text, &InputOptions::default()).unwrap();
+        assert_eq!(read.points.len(), 20_000);
+        assert_eq!(read.points[19_999], [19_999.0, (19_999 % 7) as f64]);
+        assert_eq!(read.origin(19_999), Some(input::Origin::Line(20_001)));
+    }
+
+    #[test]
+    fn a_long_head_of_comments_or_json_is_told_from_the_whole_input() {
+        let comments = "#\n".repeat(40_000);
+        let obj: &'static [u8] = Box::leak(
+            format!("{comments}v 0 0 0\n")
+                .into_bytes()
+                .into_boxed_slice(),
+        );
+        assert_eq!(source(obj).format().unwrap(), InputFormat::Obj);
+        let positions = "[0,0],".repeat(20_000);
+        let json: &'static [u8] = Box::leak(
+            format!(r#"{{"type":"MultiPoint","coordinates":[{positions}[1,1]]}}"#)
+                .into_bytes()
+                .into_boxed_slice(),
+        );
+        let mut s = source(json);
+        assert_eq!(s.format().unwrap(), InputFormat::GeoJson);
+        let read = s
+            .read(InputFormat::GeoJson, &InputOptions::default())
+            .unwrap();
+        assert_eq!(read.points.len(), 20_001);
+    }
+
+    #[test]
+    fn blank_input_is_known_once_read() {
+        let mut s = source(b"  \n\t\n");
+        assert!(s.format().is_err());
+        assert!(s.is_blank());
+        assert!(!source(b"1 2\n").is_blank());
+    }
+
+    /// An endless input of one line, over and over.
+    struct Endless(&'static [u8], usize);
+
+    impl Read for Endless {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            for b in buf.iter_mut() {
+                *b = self.0[self.1 % self.0.len()];
+                self.1 += 1;
+            }
+            Ok(buf.len())
+        }
+    }
+
+    #[test]
+    fn endless_text_is_refused_at_the_byte_limit() {
+        let budget = PointBudget::new(10);
+        let comments: &'static [u8] = Box::leak(
+            format!("#{}\n", "c".repeat(4000))
+                .into_bytes()
+                .into_boxed_slice(),
+        );
+        for (endless, name) in [
+            (Endless(comments, 0), "comments"),
+            (Endless(b"\0", 0), "zeros"),
+        ] {
+            let s = Source::from_reader(endless, name, budget).unwrap();
+            let err = s
+                .read(InputFormat::Text, &InputOptions::default())
+                .unwrap_err();
+            assert!(matches!(err, InputError::TooLong { .. }), "{name}: {err}");
+        }
+    }
+}
