@@ -8,6 +8,7 @@ use outliner::io::json::Output;
 use outliner::io::wkt;
 use serde_json::{Map, Value};
 use std::borrow::Cow;
+use std::io::Write;
 
 /// A result in coordinates for the GIS formats: polygons with holes, curves, loose points,
 /// and the properties (method, parameters, measures) GeoJSON carries along.
@@ -35,82 +36,88 @@ impl Geometry {
     /// when the result has nothing at all, so that its properties are written), or one
     /// Polygon each with its own properties; a LineString per curve (property `curve`,
     /// numbered from 0); a MultiPoint of the loose points.
-    pub fn features(&self) -> Vec<Feature<'_>> {
-        let mut features = Vec::new();
+    pub fn features(&self) -> impl Iterator<Item = Feature<'_>> {
         let shared = || Cow::Borrowed(&self.properties);
         let with = |own: &Map<String, Value>| {
             let mut properties = self.properties.clone();
             properties.extend(own.iter().map(|(k, v)| (k.clone(), v.clone())));
             Cow::Owned(properties)
         };
-        if self.polygon_properties.len() == self.polygons.len() && !self.polygons.is_empty() {
-            for (polygon, own) in self.polygons.iter().zip(&self.polygon_properties) {
-                features.push(Feature {
-                    shape: Shape::Polygons(std::slice::from_ref(polygon)),
-                    properties: with(own),
-                });
-            }
-        } else if !self.polygons.is_empty() || (self.curves.is_empty() && self.points.is_empty()) {
-            features.push(Feature {
-                shape: Shape::Polygons(&self.polygons),
-                properties: shared(),
+        let tiles = self.polygon_properties.len() == self.polygons.len() && !self.polygons.is_empty();
+        let tile_features = self
+            .polygons
+            .iter()
+            .zip(&self.polygon_properties)
+            .filter(move |_| tiles)
+            .map(move |(polygon, own)| Feature {
+                shape: Shape::Polygons(std::slice::from_ref(polygon)),
+                properties: with(own),
             });
-        }
-        for (k, curve) in self.curves.iter().enumerate() {
+        let together = !tiles
+            && (!self.polygons.is_empty() || (self.curves.is_empty() && self.points.is_empty()));
+        let polygons = together.then(|| Feature {
+            shape: Shape::Polygons(&self.polygons),
+            properties: shared(),
+        });
+        let curves = self.curves.iter().enumerate().map(move |(k, curve)| {
             let mut own = Map::new();
             own.insert("curve".into(), k.into());
-            features.push(Feature {
+            Feature {
                 shape: Shape::Line(curve),
                 properties: with(&own),
-            });
-        }
-        if !self.points.is_empty() {
-            features.push(Feature {
-                shape: Shape::Points(&self.points),
-                properties: shared(),
-            });
-        }
-        features
+            }
+        });
+        let points = (!self.points.is_empty()).then(|| Feature {
+            shape: Shape::Points(&self.points),
+            properties: shared(),
+        });
+        tile_features.chain(polygons).chain(curves).chain(points)
     }
 
-    /// The WKT of this result: `POLYGON`/`MULTIPOLYGON` for polygons only (a
+    /// Writes the WKT of this result: `POLYGON`/`MULTIPOLYGON` for polygons only (a
     /// `GEOMETRYCOLLECTION` of `POLYGON`s when each is a feature of its own, since they
     /// share edges), `MULTILINESTRING` for curves only, otherwise a `GEOMETRYCOLLECTION`
     /// of the polygons, the curves and a `MULTIPOINT` of the loose points.
-    pub fn to_wkt(&self) -> String {
+    pub fn write_wkt(&self, out: &mut dyn Write) -> std::io::Result<()> {
         let tiles = !self.polygon_properties.is_empty();
         let (polygons, curves, points) = (
             !self.polygons.is_empty(),
             !self.curves.is_empty(),
             !self.points.is_empty(),
         );
-        let polygon_parts = || -> Vec<String> {
-            if tiles {
-                self.polygons.iter().map(wkt::polygon).collect()
-            } else {
-                vec![wkt::polygons(&self.polygons)]
-            }
-        };
         if !curves && !points && !tiles {
-            return wkt::polygons(&self.polygons);
+            return wkt::write_polygons(out, &self.polygons);
         }
         if curves && !polygons && !points {
-            return wkt::curves(&self.curves);
+            return wkt::write_curves(out, &self.curves);
         }
-        let mut parts = Vec::new();
-        if polygons {
-            parts.extend(polygon_parts());
+        if !polygons && !curves && !points {
+            return out.write_all(b"GEOMETRYCOLLECTION EMPTY");
+        }
+        out.write_all(b"GEOMETRYCOLLECTION (")?;
+        let mut parts = 0;
+        let mut next = |out: &mut dyn Write| {
+            parts += 1;
+            if parts > 1 { out.write_all(b", ") } else { Ok(()) }
+        };
+        if polygons && tiles {
+            for polygon in &self.polygons {
+                next(out)?;
+                wkt::write_polygon(out, polygon)?;
+            }
+        } else if polygons {
+            next(out)?;
+            wkt::write_polygons(out, &self.polygons)?;
         }
         if curves {
-            parts.push(wkt::curves(&self.curves));
+            next(out)?;
+            wkt::write_curves(out, &self.curves)?;
         }
         if points {
-            parts.push(wkt::points(&self.points));
+            next(out)?;
+            wkt::write_points(out, &self.points)?;
         }
-        if parts.is_empty() {
-            return "GEOMETRYCOLLECTION EMPTY".into();
-        }
-        format!("GEOMETRYCOLLECTION ({})", parts.join(", "))
+        out.write_all(b")")
     }
 
     /// The polygons' rings and the curves simplified together by `tolerance`
@@ -190,26 +197,33 @@ pub fn round_point(p: Point, digits: u32) -> Point {
     })
 }
 
-/// The GeoJSON FeatureCollection of every result's features, with the legacy `crs` member
-/// naming the EPSG code of a projected CRS (longitude/latitude, RFC 7946's default, needs
-/// none).
-pub fn to_geojson(results: &[Geometry]) -> String {
-    let features: Vec<Feature<'_>> = results.iter().flat_map(Geometry::features).collect();
+/// Writes the GeoJSON FeatureCollection of every result's features, one feature at a
+/// time, with the legacy `crs` member naming the EPSG code of a projected CRS
+/// (longitude/latitude, RFC 7946's default, needs none).
+pub fn write_geojson(out: &mut dyn Write, results: &[Geometry]) -> std::io::Result<()> {
     let projected = results
         .iter()
         .filter_map(|r| r.crs.as_ref())
         .find(|crs| crs.is_geographic() == Some(false))
         .and_then(Crs::epsg);
-    geojson::feature_collection(&features, projected)
+    let features = results.iter().flat_map(Geometry::features);
+    geojson::write_feature_collection(out, features, projected)
 }
 
-/// The WKT of the results: one result's as it is, several as one `GEOMETRYCOLLECTION`.
-pub fn to_wkt(results: &[Geometry]) -> String {
+/// Writes the WKT of the results: one result's as it is, several as one
+/// `GEOMETRYCOLLECTION`.
+pub fn write_wkt(out: &mut dyn Write, results: &[Geometry]) -> std::io::Result<()> {
     match results {
-        [one] => one.to_wkt(),
+        [one] => one.write_wkt(out),
         many => {
-            let parts: Vec<String> = many.iter().map(Geometry::to_wkt).collect();
-            format!("GEOMETRYCOLLECTION ({})", parts.join(", "))
+            out.write_all(b"GEOMETRYCOLLECTION (")?;
+            for (k, result) in many.iter().enumerate() {
+                if k > 0 {
+                    out.write_all(b", ")?;
+                }
+                result.write_wkt(out)?;
+            }
+            out.write_all(b")")
         }
     }
 }

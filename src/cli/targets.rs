@@ -175,55 +175,66 @@ pub fn targets(
         .collect()
 }
 
-/// What a target holds, made before anything is written.
-enum Content {
-    /// Bytes made in memory.
-    Bytes(Vec<u8>),
-    /// The JSON result, written straight to the file.
-    Json,
+/// Checks that `result` has what `target` needs: GIS formats are refused when the result
+/// has no geometry, and a shapefile cannot go to standard output.
+fn check_content(target: &Target, result: &Delivery<'_>) -> Result<(), CliError> {
+    let missing = match target.format {
+        Format::Geojson | Format::Wkt => result.geometries.is_empty(),
+        Format::Shp => target.is_stdout() || result.geometries.is_empty(),
+        _ => false,
+    };
+    if missing {
+        return Err(not_produced(&result.out.command, target));
+    }
+    Ok(())
 }
 
-/// The content of a target other than a shapefile; GIS formats are refused when the
-/// result has no geometry.
-fn content(target: &Target, result: &Delivery<'_>, args: &RunArgs) -> Result<Content, CliError> {
-    let out = result.out;
+/// Writes the content of a target other than a shapefile to `out`, straight from the
+/// result (the text of a large output is never held whole). A picture is drawn first, so
+/// that a drawing error is reported as such; the other formats fail only when writing does.
+fn write_content(
+    out: &mut dyn Write,
+    target: &Target,
+    result: &Delivery<'_>,
+    args: &RunArgs,
+) -> Result<(), CliError> {
+    let written = |error| CliError::Write {
+        path: target.path.display().to_string(),
+        error,
+    };
+    let out_json = result.out;
     // CSV and OBJ draw the lists of every group over all input points.
     let merged;
-    let lists = if out.groups.is_some() {
-        merged = out.merged_groups();
+    let lists = if out_json.groups.is_some() {
+        merged = out_json.merged_groups();
         &merged
     } else {
-        out
+        out_json
     };
     let (w, h) = result.picture.image_size(args.width, args.height);
-    let geometry_text = |wkt: bool| {
-        if result.geometries.is_empty() {
-            return Err(not_produced(&out.command, target));
+    match target.format {
+        Format::Json => out_json.write(out),
+        Format::Csv => csv::write_edges(out, result.points, edges_of(lists)),
+        Format::Obj => obj::write_lines(out, result.points, &obj_chains(lists)),
+        Format::Geojson => geometry::write_geojson(out, result.geometries)
+            .and_then(|()| out.write_all(b"\n")),
+        Format::Wkt => {
+            geometry::write_wkt(out, result.geometries).and_then(|()| out.write_all(b"\n"))
         }
-        let mut text = if wkt {
-            geometry::to_wkt(result.geometries)
-        } else {
-            geometry::to_geojson(result.geometries)
-        };
-        text.push('\n');
-        Ok(text.into_bytes())
-    };
-    Ok(Content::Bytes(match target.format {
-        Format::Json => return Ok(Content::Json),
-        Format::Csv => csv::edges(result.points, &edges_of(lists)).into_bytes(),
-        Format::Obj => obj::lines(result.points, &obj_chains(lists)).into_bytes(),
-        Format::Geojson => geometry_text(false)?,
-        Format::Wkt => geometry_text(true)?,
-        Format::Png => png::encode(result.picture, w, h).map_err(|error| CliError::Render {
-            path: target.path.display().to_string(),
-            error,
-        })?,
+        Format::Png => {
+            let bytes = png::encode(result.picture, w, h).map_err(|error| CliError::Render {
+                path: target.path.display().to_string(),
+                error,
+            })?;
+            out.write_all(&bytes)
+        }
         Format::Svg => {
             let digits = args.precision.map_or(2, |d| d as usize);
-            svg::to_string_with_precision(result.picture, w, h, digits).into_bytes()
+            out.write_all(svg::to_string_with_precision(result.picture, w, h, digits).as_bytes())
         }
-        Format::Shp => return Err(not_produced(&out.command, target)),
-    }))
+        Format::Shp => return Err(not_produced(&out_json.command, target)),
+    }
+    .map_err(written)
 }
 
 /// Writes one result file into `staged`.
@@ -235,25 +246,33 @@ fn write_target(
 ) -> Result<(), CliError> {
     let path = target.path();
     let _stage = progress::stage(format!("writing {}", path.display()));
+    check_content(target, result)?;
     if target.format == Format::Shp {
-        if result.geometries.is_empty() {
-            return Err(not_produced(&result.out.command, target));
-        }
         return write_shapefile(staged, path, result.geometries);
     }
-    match content(target, result, args)? {
-        Content::Bytes(bytes) => staged.write(path, |file| file.write_all(&bytes)),
-        Content::Json => staged.write(path, |file| result.out.write(file)),
+    let mut failure = None;
+    let written = staged.write(path, |file| {
+        write_content(file, target, result, args).map_err(|error| match error {
+            CliError::Write { error, .. } => error,
+            other => {
+                failure = Some(other);
+                std::io::Error::other("not written")
+            }
+        })
+    });
+    match failure {
+        Some(error) => Err(error),
+        None => written,
     }
 }
 
 /// The edges a CSV file lists: the result's edges, or else the segments of what an OBJ
 /// file draws (a hull's or a shape's rings, curves).
-fn edges_of(out: &Output) -> Vec<[usize; 2]> {
+fn edges_of(out: &Output) -> Box<dyn Iterator<Item = [usize; 2]> + '_> {
     if let Some(edges) = &out.edges {
-        return edges.clone();
+        return Box::new(edges.iter().copied());
     }
-    obj_chains(out)
+    let segments: Vec<[usize; 2]> = obj_chains(out)
         .iter()
         .flat_map(|chain| {
             let v = &chain.vertices;
@@ -264,7 +283,8 @@ fn edges_of(out: &Output) -> Vec<[usize; 2]> {
             };
             (0..joins).map(move |i| [v[i], v[(i + 1) % v.len()]])
         })
-        .collect()
+        .collect();
+    Box::new(segments.into_iter())
 }
 
 /// A shapefile holds one kind of shape: the polygons when there are any, else the curves
@@ -400,10 +420,19 @@ pub fn deliver(
     summary: Option<String>,
 ) -> Result<(), CliError> {
     let mut staged = Staged::default();
+    // The standard output target, and its bytes when made before the files are renamed
+    // (a picture, whose drawing can fail); the other formats are written to it after.
     let mut stream = None;
     for target in targets {
         if target.is_stdout() {
-            stream = Some(content(target, result, args)?);
+            check_content(target, result)?;
+            let mut picture = None;
+            if target.format == Format::Png {
+                let mut bytes = Vec::new();
+                write_content(&mut bytes, target, result, args)?;
+                picture = Some(bytes);
+            }
+            stream = Some((target, picture));
         } else {
             write_target(&mut staged, target, result, args)?;
         }
@@ -411,16 +440,20 @@ pub fn deliver(
     staged.commit()?;
     let stdout = std::io::stdout();
     let mut stdout = std::io::BufWriter::new(stdout.lock());
-    if let Some(content) = stream {
-        match content {
-            Content::Bytes(bytes) => stdout.write_all(&bytes),
-            Content::Json => result.out.write(&mut stdout),
+    match stream {
+        Some((_, Some(bytes))) => stdout.write_all(&bytes).map_err(CliError::stdout)?,
+        Some((target, None)) => {
+            write_content(&mut stdout, target, result, args).map_err(|error| match error {
+                CliError::Write { error, .. } => CliError::stdout(error),
+                other => other,
+            })?;
         }
-        .map_err(CliError::stdout)?;
-    } else if args.json {
-        result.out.write(&mut stdout).map_err(CliError::stdout)?;
-    } else if let Some(line) = summary {
-        writeln!(stdout, "{line}").map_err(CliError::stdout)?;
+        None if args.json => result.out.write(&mut stdout).map_err(CliError::stdout)?,
+        None => {
+            if let Some(line) = summary {
+                writeln!(stdout, "{line}").map_err(CliError::stdout)?;
+            }
+        }
     }
     stdout.flush().map_err(CliError::stdout)
 }

@@ -110,14 +110,25 @@ fn written<'a>(
 
 impl<'a> Feature<'a> {
     fn written(&self) -> Written<'_> {
-        let (kind, coordinates) = match self.shape {
+        let (kind, coordinates) = self.coordinates();
+        written(kind, coordinates, Cow::Borrowed(self.properties.as_ref()))
+    }
+
+    /// The feature as written, owning its properties.
+    fn into_written(self) -> Written<'a> {
+        let (kind, coordinates) = self.coordinates();
+        written(kind, coordinates, self.properties)
+    }
+
+    /// The geometry's type and coordinates.
+    fn coordinates(&self) -> (&'static str, Coordinates<'a>) {
+        match self.shape {
             Shape::Polygons([one]) => ("Polygon", Coordinates::Polygon(one)),
             Shape::Polygons(many) => ("MultiPolygon", Coordinates::MultiPolygon(many)),
             Shape::Line(c) if c.closed => ("LineString", Coordinates::ClosedLine(&c.points)),
             Shape::Line(c) => ("LineString", Coordinates::Line(&c.points)),
             Shape::Points(points) => ("MultiPoint", Coordinates::Line(points)),
-        };
-        written(kind, coordinates, Cow::Borrowed(self.properties.as_ref()))
+        }
     }
 }
 
@@ -134,28 +145,40 @@ struct CrsName {
     name: String,
 }
 
-#[derive(Serialize)]
-struct Collection<'a> {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    crs: Option<NamedCrs>,
-    features: Vec<Written<'a>>,
-    #[serde(rename = "type")]
-    kind: &'static str,
-}
-
-fn collection(features: Vec<Written<'_>>, epsg: Option<u32>) -> String {
-    let collection = Collection {
-        crs: epsg.map(|code| NamedCrs {
+/// Writes a FeatureCollection: the `crs` member naming `epsg` when given, then the
+/// features one at a time as `features` makes them, in the compact form serde writes.
+fn write_collection<'a>(
+    out: &mut dyn std::io::Write,
+    features: impl IntoIterator<Item = Written<'a>>,
+    epsg: Option<u32>,
+) -> std::io::Result<()> {
+    out.write_all(b"{")?;
+    if let Some(code) = epsg {
+        let crs = NamedCrs {
             properties: CrsName {
                 name: format!("urn:ogc:def:crs:EPSG::{code}"),
             },
             kind: "name",
-        }),
-        features,
-        kind: "FeatureCollection",
-    };
-    // Strings for keys and finite-or-null numbers: serializing into a string cannot fail.
-    serde_json::to_string(&collection).unwrap_or_default()
+        };
+        out.write_all(b"\"crs\":")?;
+        serde_json::to_writer(&mut *out, &crs)?;
+        out.write_all(b",")?;
+    }
+    out.write_all(b"\"features\":[")?;
+    for (k, feature) in features.into_iter().enumerate() {
+        if k > 0 {
+            out.write_all(b",")?;
+        }
+        serde_json::to_writer(&mut *out, &feature)?;
+    }
+    out.write_all(b"],\"type\":\"FeatureCollection\"}")
+}
+
+fn collection(features: Vec<Written<'_>>, epsg: Option<u32>) -> String {
+    let mut out = Vec::new();
+    // Strings for keys and finite-or-null numbers into memory: writing cannot fail.
+    let _ = write_collection(&mut out, features, epsg);
+    String::from_utf8(out).unwrap_or_default()
 }
 
 /// A FeatureCollection of `features`, with the legacy `crs` member naming `epsg` when
@@ -179,6 +202,32 @@ fn collection(features: Vec<Written<'_>>, epsg: Option<u32>) -> String {
 /// ```
 pub fn feature_collection(features: &[Feature<'_>], epsg: Option<u32>) -> String {
     collection(features.iter().map(Feature::written).collect(), epsg)
+}
+
+/// Writes the FeatureCollection of [`feature_collection`] straight to `out`, each feature
+/// as `features` gives it (so a million triangles need not be features at once).
+///
+/// # Errors
+/// When the writer fails.
+///
+/// # Example
+/// ```
+/// use outliner::io::geojson::{Feature, Shape, feature_collection, write_feature_collection};
+/// use std::borrow::Cow;
+/// let properties = serde_json::Map::new();
+/// let points = [[2.0, 2.0]];
+/// let feature = || Feature { shape: Shape::Points(&points), properties: Cow::Borrowed(&properties) };
+/// let mut out = Vec::new();
+/// write_feature_collection(&mut out, [feature()], None).unwrap();
+/// assert_eq!(String::from_utf8(out).unwrap(), feature_collection(&[feature()], None));
+/// ```
+pub fn write_feature_collection<'a>(
+    out: &mut dyn std::io::Write,
+    features: impl IntoIterator<Item = Feature<'a>>,
+    epsg: Option<u32>,
+) -> std::io::Result<()> {
+    let features = features.into_iter();
+    write_collection(out, features.map(|f| f.into_written()), epsg)
 }
 
 /// A FeatureCollection with one feature: a Polygon for one polygon, a MultiPolygon for

@@ -2,7 +2,7 @@
 //! point `k`), and one `l` element per chain of indices.
 
 use crate::geometry::Point;
-use std::fmt::Write;
+use std::io::Write;
 
 /// A chain of input indices; a closed one repeats its first index at the end of its `l`
 /// element.
@@ -25,21 +25,32 @@ pub struct Chain {
 /// assert_eq!(text.lines().filter(|l| l.starts_with("v ")).count(), 3);
 /// ```
 pub fn lines(points: &[Point], chains: &[Chain]) -> String {
-    let mut out = String::from("# outliner: every input point is a vertex, in input order\n");
+    let mut out = Vec::new();
+    // Writing into memory cannot fail, and the text is ASCII.
+    let _ = write_lines(&mut out, points, chains);
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// Writes the text of [`lines`] straight to `out`.
+///
+/// # Errors
+/// When the writer fails.
+pub fn write_lines(out: &mut dyn Write, points: &[Point], chains: &[Chain]) -> std::io::Result<()> {
+    out.write_all(b"# outliner: every input point is a vertex, in input order\n")?;
     for p in points {
-        let _ = writeln!(out, "v {} {} 0", p[0], p[1]);
+        writeln!(out, "v {} {} 0", p[0], p[1])?;
     }
     for chain in chains {
-        out.push('l');
+        out.write_all(b"l")?;
         let closing = if chain.closed {
             chain.vertices.first()
         } else {
             None
         };
         for &v in chain.vertices.iter().chain(closing) {
-            let _ = write!(out, " {}", v + 1);
+            write!(out, " {}", v + 1)?;
         }
-        out.push('\n');
+        out.write_all(b"\n")?;
     }
-    out
+    Ok(())
 }

@@ -1,30 +1,111 @@
 //! Well-known text output: `POLYGON`/`MULTIPOLYGON` for regions, `MULTILINESTRING` for
-//! curves. Coordinates in the shortest form that reads back to the same `f64`.
+//! curves. Coordinates in the shortest form that reads back to the same `f64`. Each
+//! `write_…` function writes its text straight to a writer (a file of millions of
+//! triangles is never held in memory); the others return it as a `String`.
 
 use super::geojson::CoordinateCurve;
 use crate::geometry::{Point, Polygon};
-use std::fmt::Write;
+use std::io::{Result, Write};
 
-fn coordinates(out: &mut String, points: impl Iterator<Item = Point>) {
-    out.push('(');
+/// `(x y, x y, …)`.
+fn coordinates(out: &mut dyn Write, points: impl Iterator<Item = Point>) -> Result<()> {
+    out.write_all(b"(")?;
     for (k, p) in points.enumerate() {
         if k > 0 {
-            out.push_str(", ");
+            out.write_all(b", ")?;
         }
-        let _ = write!(out, "{} {}", p[0], p[1]);
+        write!(out, "{} {}", p[0], p[1])?;
     }
-    out.push(')');
+    out.write_all(b")")
 }
 
-fn polygon_text(out: &mut String, polygon: &Polygon) {
-    out.push('(');
+/// `((ring), (ring), …)`, each ring closed.
+fn polygon_text(out: &mut dyn Write, polygon: &Polygon) -> Result<()> {
+    out.write_all(b"(")?;
     for (k, ring) in polygon.rings().enumerate() {
         if k > 0 {
-            out.push_str(", ");
+            out.write_all(b", ")?;
         }
-        coordinates(out, ring.iter().chain(ring.first()).copied());
+        coordinates(out, ring.iter().chain(ring.first()).copied())?;
     }
-    out.push(')');
+    out.write_all(b")")
+}
+
+/// The text one of the `write_…` functions writes.
+fn text(write: impl FnOnce(&mut dyn Write) -> Result<()>) -> String {
+    let mut out = Vec::new();
+    // Writing into memory cannot fail, and every piece written is UTF-8.
+    let _ = write(&mut out);
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// Writes `POLYGON (...)`, rings closed.
+///
+/// # Errors
+/// When the writer fails.
+pub fn write_polygon(out: &mut dyn Write, polygon: &Polygon) -> Result<()> {
+    out.write_all(b"POLYGON ")?;
+    polygon_text(out, polygon)
+}
+
+/// Writes `MULTIPOINT ((x y), ...)`, `MULTIPOINT EMPTY` for none.
+///
+/// # Errors
+/// When the writer fails.
+pub fn write_points(out: &mut dyn Write, points: &[Point]) -> Result<()> {
+    if points.is_empty() {
+        return out.write_all(b"MULTIPOINT EMPTY");
+    }
+    out.write_all(b"MULTIPOINT (")?;
+    for (k, &p) in points.iter().enumerate() {
+        if k > 0 {
+            out.write_all(b", ")?;
+        }
+        coordinates(out, std::iter::once(p))?;
+    }
+    out.write_all(b")")
+}
+
+/// Writes `POLYGON (...)` for one polygon, `MULTIPOLYGON (...)` for several, `POLYGON
+/// EMPTY` for none; rings closed.
+///
+/// # Errors
+/// When the writer fails.
+pub fn write_polygons(out: &mut dyn Write, polygons: &[Polygon]) -> Result<()> {
+    match polygons {
+        [] => out.write_all(b"POLYGON EMPTY"),
+        [one] => write_polygon(out, one),
+        many => {
+            out.write_all(b"MULTIPOLYGON (")?;
+            for (k, p) in many.iter().enumerate() {
+                if k > 0 {
+                    out.write_all(b", ")?;
+                }
+                polygon_text(out, p)?;
+            }
+            out.write_all(b")")
+        }
+    }
+}
+
+/// Writes `MULTILINESTRING (...)`, closed curves repeating their first point at the end;
+/// `MULTILINESTRING EMPTY` for none.
+///
+/// # Errors
+/// When the writer fails.
+pub fn write_curves(out: &mut dyn Write, curves: &[CoordinateCurve]) -> Result<()> {
+    if curves.is_empty() {
+        return out.write_all(b"MULTILINESTRING EMPTY");
+    }
+    out.write_all(b"MULTILINESTRING (")?;
+    for (k, c) in curves.iter().enumerate() {
+        if k > 0 {
+            out.write_all(b", ")?;
+        }
+        let closing = if c.closed { c.points.first() } else { None };
+        coordinates(out, c.points.iter().chain(closing).copied())?;
+    }
+    out.write_all(b")")
 }
 
 /// `POLYGON (...)`, rings closed.
@@ -36,9 +117,7 @@ fn polygon_text(out: &mut String, polygon: &Polygon) {
 /// assert_eq!(outliner::io::wkt::polygon(&triangle), "POLYGON ((0 0, 1 0, 0 0.5, 0 0))");
 /// ```
 pub fn polygon(polygon: &Polygon) -> String {
-    let mut out = String::from("POLYGON ");
-    polygon_text(&mut out, polygon);
-    out
+    text(|out| write_polygon(out, polygon))
 }
 
 /// `MULTIPOINT ((x y), ...)`, `MULTIPOINT EMPTY` for none.
@@ -48,18 +127,7 @@ pub fn polygon(polygon: &Polygon) -> String {
 /// assert_eq!(outliner::io::wkt::points(&[[1.0, 2.0], [3.0, 4.5]]), "MULTIPOINT ((1 2), (3 4.5))");
 /// ```
 pub fn points(points: &[Point]) -> String {
-    if points.is_empty() {
-        return "MULTIPOINT EMPTY".into();
-    }
-    let mut out = String::from("MULTIPOINT (");
-    for (k, &p) in points.iter().enumerate() {
-        if k > 0 {
-            out.push_str(", ");
-        }
-        coordinates(&mut out, std::iter::once(p));
-    }
-    out.push(')');
-    out
+    text(|out| write_points(out, points))
 }
 
 /// `POLYGON (...)` for one polygon, `MULTIPOLYGON (...)` for several, `POLYGON EMPTY` for
@@ -72,22 +140,7 @@ pub fn points(points: &[Point]) -> String {
 /// assert_eq!(outliner::io::wkt::polygons(&[triangle]), "POLYGON ((0 0, 1 0, 0 0.5, 0 0))");
 /// ```
 pub fn polygons(polygons: &[Polygon]) -> String {
-    let mut out = String::new();
-    match polygons {
-        [] => out.push_str("POLYGON EMPTY"),
-        [one] => out = polygon(one),
-        many => {
-            out.push_str("MULTIPOLYGON (");
-            for (k, p) in many.iter().enumerate() {
-                if k > 0 {
-                    out.push_str(", ");
-                }
-                polygon_text(&mut out, p);
-            }
-            out.push(')');
-        }
-    }
-    out
+    text(|out| write_polygons(out, polygons))
 }
 
 /// `MULTILINESTRING (...)`, closed curves repeating their first point at the end;
@@ -100,17 +153,5 @@ pub fn polygons(polygons: &[Polygon]) -> String {
 /// assert_eq!(outliner::io::wkt::curves(&[loop_]), "MULTILINESTRING ((0 0, 1 0, 0 1, 0 0))");
 /// ```
 pub fn curves(curves: &[CoordinateCurve]) -> String {
-    if curves.is_empty() {
-        return "MULTILINESTRING EMPTY".into();
-    }
-    let mut out = String::from("MULTILINESTRING (");
-    for (k, c) in curves.iter().enumerate() {
-        if k > 0 {
-            out.push_str(", ");
-        }
-        let closing = if c.closed { c.points.first() } else { None };
-        coordinates(&mut out, c.points.iter().chain(closing).copied());
-    }
-    out.push(')');
-    out
+    text(|out| write_curves(out, curves))
 }
