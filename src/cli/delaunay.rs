@@ -203,7 +203,7 @@ type StepTimes = Vec<(&'static str, f64)>;
 
 /// The JSON result of a command and the time of the Voronoi step; without `lists`, the
 /// triangulation's triangles and edges are left out (the summary line counts them on
-/// the triangulation itself).
+/// the triangulation itself, and the cells on the Voronoi diagram).
 ///
 /// # Errors
 /// A Voronoi vertex (a circumcenter) beyond the range of a double: its coordinates cannot
@@ -236,11 +236,10 @@ fn output(
                     "{input}: Voronoi vertex {k}, the circumcenter of points {corners:?}, cannot be computed in doubles (it lies beyond their range, or the points differ by less than the precision of the largest of them); scale or translate the coordinates"
                 )));
             }
-            out = out
-                .with_triangles(t)
-                .with_edges(t)
-                .with_hull(t)
-                .with_voronoi(t, &voronoi);
+            if lists {
+                out = out.with_triangles(t).with_edges(t);
+            }
+            out = out.with_hull(t).with_voronoi(t, &voronoi);
             times.push(("voronoi", ms(start)));
         }
         Kind::Hull => {

@@ -43,7 +43,8 @@ impl Geometry {
             properties.extend(own.iter().map(|(k, v)| (k.clone(), v.clone())));
             Cow::Owned(properties)
         };
-        let tiles = self.polygon_properties.len() == self.polygons.len() && !self.polygons.is_empty();
+        let tiles =
+            self.polygon_properties.len() == self.polygons.len() && !self.polygons.is_empty();
         let tile_features = self
             .polygons
             .iter()
@@ -98,7 +99,11 @@ impl Geometry {
         let mut parts = 0;
         let mut next = |out: &mut dyn Write| {
             parts += 1;
-            if parts > 1 { out.write_all(b", ") } else { Ok(()) }
+            if parts > 1 {
+                out.write_all(b", ")
+            } else {
+                Ok(())
+            }
         };
         if polygons && tiles {
             for polygon in &self.polygons {

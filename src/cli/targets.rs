@@ -216,8 +216,9 @@ fn write_content(
         Format::Json => out_json.write(out),
         Format::Csv => csv::write_edges(out, result.points, edges_of(lists)),
         Format::Obj => obj::write_lines(out, result.points, &obj_chains(lists)),
-        Format::Geojson => geometry::write_geojson(out, result.geometries)
-            .and_then(|()| out.write_all(b"\n")),
+        Format::Geojson => {
+            geometry::write_geojson(out, result.geometries).and_then(|()| out.write_all(b"\n"))
+        }
         Format::Wkt => {
             geometry::write_wkt(out, result.geometries).and_then(|()| out.write_all(b"\n"))
         }
