@@ -117,3 +117,53 @@ fn results_do_not_depend_on_input_order() {
         }
     }
 }
+
+/// A thick band of points around a circle (a scanned stroke, four spacings wide) fits to
+/// one closed curve whose denoised points lie near the centre line, in order around it.
+#[test]
+fn a_thick_band_fits_to_its_centre_line() {
+    let mut rng = StdRng::seed_from_u64(5);
+    let along = 200;
+    let spacing = std::f64::consts::TAU / along as f64;
+    let points: Vec<Point> = (0..4 * along)
+        .map(|_| {
+            use rand::RngExt;
+            let a = rng.random::<f64>() * std::f64::consts::TAU;
+            let r = 1.0 + (rng.random::<f64>() - 0.5) * 4.0 * spacing;
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let t = Triangulation::new(&points).unwrap();
+    let r = reconstruct(&t, Method::Auto).unwrap();
+    assert_eq!(r.method, "fit", "{}", r.reason);
+    let curves = &r.reconstruction.curves;
+    assert_eq!(curves.curves.len(), 1, "{:?}", curves.branch_vertices);
+    assert!(curves.curves[0].closed && curves.branch_vertices.is_empty());
+    // The fitted positions lie nearer the centre line than the input points do.
+    let off = |p: Point| (p[0].hypot(p[1]) - 1.0).abs();
+    let fitted = r.denoised.iter().map(|&(_, p)| off(p)).sum::<f64>() / r.denoised.len() as f64;
+    let input = points.iter().map(|&p| off(p)).sum::<f64>() / points.len() as f64;
+    assert!(
+        fitted < 0.75 * input,
+        "denoised points {fitted} off the centre line, input {input}"
+    );
+    // Around the circle in one direction: the angles of the curve's vertices turn once.
+    let angle = |v: outliner::delaunay::VertexId| {
+        let p = points[v.index()];
+        p[1].atan2(p[0])
+    };
+    let c = &curves.curves[0].vertices;
+    let backwards = (0..c.len())
+        .filter(|&i| {
+            let d = angle(c[(i + 1) % c.len()]) - angle(c[i]);
+            let d =
+                (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+            d < 0.0
+        })
+        .count();
+    assert!(
+        backwards == 0 || backwards == c.len(),
+        "{backwards} of {} steps back",
+        c.len()
+    );
+}

@@ -18,8 +18,21 @@ use crate::delaunay::{Triangulation, TriangulationError, VertexId};
 use crate::geometry::{Point, lexicographic};
 use std::collections::HashMap;
 
-/// Neighbourhood sizes tried, smallest first.
-pub const SCALES: [usize; 5] = [8, 16, 32, 64, 128];
+/// The first neighbourhood radius tried, in local spacings (see [`fit`]).
+pub const FIRST_RADIUS: f64 = 2.0;
+
+/// Each neighbourhood radius tried is this many times the one before.
+pub const GROWTH: f64 = 1.5;
+
+/// Neighbourhood radii tried at most (the last is about 77 local spacings).
+pub const STEPS: usize = 10;
+
+/// A neighbourhood is fitted only when it holds at least this many samples (the sample
+/// itself included): fewer look flat by chance.
+pub const FEWEST: usize = 16;
+
+/// A neighbourhood stops growing once it holds this many samples.
+pub const MOST: usize = 256;
 
 /// A neighbourhood looks like a curve when the spread across its best-fit line is at most
 /// this fraction of the spread along it (the square root of the eigenvalue ratio of its
@@ -56,8 +69,9 @@ pub struct Fit {
 }
 
 /// The noise level of the samples of `t` at the smallest scale: the median distance from
-/// a sample to the principal line of its [`SCALES`]`[0]` nearest samples over the median
-/// nearest-neighbour distance (as [`Fit::noise_level`], without the larger scales).
+/// a sample to the principal line of its smallest neighbourhood of at least [`FEWEST`]
+/// samples over the median nearest-neighbour distance (as [`Fit::noise_level`], without
+/// the larger scales).
 ///
 /// ```
 /// use outliner::delaunay::Triangulation;
@@ -79,20 +93,15 @@ pub struct Fit {
 /// # }
 /// ```
 pub fn noise_level(t: &Triangulation) -> f64 {
-    let mut gather = Gather::new(t.points().len());
+    let mut hood = Hood::new(t);
     let (mut moved, mut spacing) = (Vec::new(), Vec::new());
-    for i in 0..t.points().len() {
+    for i in (0..t.points().len()).filter(|&i| t.is_vertex(i)) {
         let p = VertexId::from_index(i);
-        if !t.is_vertex(i) {
-            continue;
+        let local = hood.fit(p, f64::INFINITY);
+        if local.flatness.is_finite() {
+            moved.push(local.moved);
         }
-        let at = t.point(p);
-        let near = gather.nearest(t, p, SCALES[0]);
-        if let Some((centre, direction, _, _)) = line_fit(at, near.iter().map(|&(_, q)| q)) {
-            let offset = [at[0] - centre[0], at[1] - centre[1]];
-            moved.push((offset[0] * direction[1] - offset[1] * direction[0]).abs());
-        }
-        spacing.push(near.first().map_or(0.0, |&(d, _)| d.sqrt()));
+        spacing.push(hood.nearest[i]);
     }
     median(&mut moved) / median(&mut spacing).max(f64::MIN_POSITIVE)
 }
@@ -108,9 +117,14 @@ struct Local {
 
 /// Curves through the (noisy) samples of `t`.
 ///
-/// 1. For each sample, its 8, 16, 32, ... nearest samples (gathered along Delaunay
-///    edges) until their covariance is flat ([`FLATNESS`]); the sample is projected onto
-///    that neighbourhood's principal line.
+/// 1. For each sample, the samples within [`FIRST_RADIUS`] local spacings (the median
+///    nearest-neighbour distance around it), then a radius [`GROWTH`] times larger, and
+///    so on, until they are at least [`FEWEST`] and their covariance is flat
+///    ([`FLATNESS`]); the sample is projected onto that neighbourhood's principal line.
+///    Each neighbourhood is gathered by a walk along Delaunay edges inside the disk,
+///    resumed where it stopped when the radius grows, and its covariance is summed as it
+///    grows: the cost per sample is about the size of its final neighbourhood (at most
+///    [`MOST`] samples), so clean samples cost a few dozen steps and noisy ones more.
 /// 2. Samples sorted by how far they moved (least first, ties by coordinates) are kept
 ///    when no kept projection lies within their neighbourhood radius over [`THINNING`].
 /// 3. The kept projections are triangulated and joined by [`strokes`]; pieces of fewer
@@ -161,17 +175,17 @@ pub fn fit(t: &Triangulation) -> Result<Fit, TriangulationError> {
             ..Fit::default()
         });
     }
-    let mut gather = Gather::new(n);
+    let mut hood = Hood::new(t);
     let locals: Vec<Option<Local>> = (0..n)
         .map(|i| {
             t.is_vertex(i)
-                .then(|| local_fit(t, VertexId::from_index(i), &mut gather))
+                .then(|| hood.fit(VertexId::from_index(i), FLATNESS))
         })
         .collect();
     let local = |v: VertexId| locals[v.index()].expect("a vertex has a fit");
     let noise_level = {
         let mut moved: Vec<f64> = vertices.iter().map(|&v| local(v).moved).collect();
-        let mut spacing: Vec<f64> = vertices.iter().map(|&v| nearest_distance(t, v)).collect();
+        let mut spacing: Vec<f64> = vertices.iter().map(|&v| hood.nearest[v.index()]).collect();
         median(&mut moved) / median(&mut spacing).max(f64::MIN_POSITIVE)
     };
     let (mut outliers, mut candidates): (Vec<VertexId>, Vec<VertexId>) = vertices
@@ -293,146 +307,219 @@ pub fn fit(t: &Triangulation) -> Result<Fit, TriangulationError> {
     })
 }
 
-/// The fit of one sample: the flattest-enough neighbourhood, smallest first.
-fn local_fit(t: &Triangulation, p: VertexId, gather: &mut Gather) -> Local {
-    let at = t.point(p);
-    let mut best: Option<Local> = None;
-    let largest = *SCALES.last().expect("scales");
-    let near = gather.nearest(t, p, largest);
-    for &k in &SCALES {
-        if k > near.len() + 1 && best.is_some() {
-            break;
+/// The Delaunay graph as adjacency lists, each vertex's neighbours sorted by their
+/// coordinates, so that a walk over it visits samples in an order that depends on the
+/// points alone (and sums over what it visits come out the same for every input order).
+struct Graph {
+    /// Where each vertex's neighbours start in `next` (one more entry than vertices).
+    start: Vec<u32>,
+    next: Vec<VertexId>,
+}
+
+impl Graph {
+    fn new(t: &Triangulation) -> Graph {
+        let n = t.points().len();
+        let mut start = vec![0u32; n + 1];
+        for [a, b] in t.edges() {
+            start[a.index() + 1] += 1;
+            start[b.index() + 1] += 1;
         }
-        let hood = &near[..k.min(near.len())];
-        let Some(fitted) = line_fit(at, hood.iter().map(|&(_, q)| q)) else {
-            continue;
-        };
-        let radius = hood.last().map_or(0.0, |&(d, _)| d.sqrt());
-        let (centre, direction, flatness, _) = fitted;
-        let offset = [at[0] - centre[0], at[1] - centre[1]];
-        let along = offset[0] * direction[0] + offset[1] * direction[1];
-        let projection = [
-            centre[0] + along * direction[0],
-            centre[1] + along * direction[1],
-        ];
-        let local = Local {
-            projection,
-            moved: (at[0] - projection[0]).hypot(at[1] - projection[1]),
+        for i in 0..n {
+            start[i + 1] += start[i];
+        }
+        let mut fill: Vec<u32> = start[..n].to_vec();
+        let mut next = vec![VertexId::from_index(0); start[n] as usize];
+        for [a, b] in t.edges() {
+            for (p, q) in [(a, b), (b, a)] {
+                next[fill[p.index()] as usize] = q;
+                fill[p.index()] += 1;
+            }
+        }
+        for i in 0..n {
+            next[start[i] as usize..start[i + 1] as usize]
+                .sort_unstable_by(|&a, &b| lexicographic(t.point(a), t.point(b)));
+        }
+        Graph { start, next }
+    }
+
+    fn around(&self, v: VertexId) -> &[VertexId] {
+        &self.next[self.start[v.index()] as usize..self.start[v.index() + 1] as usize]
+    }
+}
+
+/// The sums over a neighbourhood of its samples' offsets from the sample at its centre.
+#[derive(Debug, Clone, Copy, Default)]
+struct Moments {
+    count: usize,
+    x: f64,
+    y: f64,
+    xx: f64,
+    xy: f64,
+    yy: f64,
+}
+
+impl Moments {
+    fn add(&mut self, [x, y]: Point) {
+        self.count += 1;
+        self.x += x;
+        self.y += y;
+        self.xx += x * x;
+        self.xy += x * y;
+        self.yy += y * y;
+    }
+
+    /// The principal line through the samples, for the sample at offset zero: where it
+    /// projects to, how far that is, and the flatness (the square root of the small over
+    /// the large eigenvalue of the covariance). `None` when the samples all coincide.
+    fn fit(&self, at: Point, radius: f64) -> Option<Local> {
+        let m = self.count as f64;
+        let (mx, my) = (self.x / m, self.y / m);
+        let (xx, xy, yy) = (
+            self.xx - self.x * mx,
+            self.xy - self.x * my,
+            self.yy - self.y * my,
+        );
+        let half_trace = (xx + yy) / 2.0;
+        let root = (((xx - yy) / 2.0).powi(2) + xy * xy).sqrt();
+        let (large, small) = (half_trace + root, (half_trace - root).max(0.0));
+        if large <= 0.0 || !large.is_finite() {
+            return None;
+        }
+        let angle = 0.5 * (2.0 * xy).atan2(xx - yy);
+        let direction = [angle.cos(), angle.sin()];
+        // The sample is at offset zero, the centre at (mx, my).
+        let along = -(mx * direction[0] + my * direction[1]);
+        let offset = [mx + along * direction[0], my + along * direction[1]];
+        Some(Local {
+            projection: [at[0] + offset[0], at[1] + offset[1]],
+            moved: offset[0].hypot(offset[1]),
             radius,
-            flatness,
-        };
-        if best.is_none_or(|b| flatness < b.flatness) {
-            best = Some(local);
-        }
-        if flatness <= FLATNESS {
-            return local;
-        }
+            flatness: (small / large).sqrt(),
+        })
     }
-    best.unwrap_or(Local {
-        projection: at,
-        moved: 0.0,
-        radius: 0.0,
-        flatness: f64::INFINITY,
-    })
 }
 
-/// The principal line of `p` and `others`: centre, unit direction, flatness (the square
-/// root of the small over the large eigenvalue of the covariance) and spread (the root
-/// mean square distance of the points from the line).
-fn line_fit(p: Point, others: impl Iterator<Item = Point>) -> Option<(Point, Point, f64, f64)> {
-    let points: Vec<Point> = std::iter::once(p).chain(others).collect();
-    if points.len() < 3 {
-        return None;
-    }
-    let m = points.len() as f64;
-    // Centred on p to keep the sums small.
-    let (mut sx, mut sy) = (0.0, 0.0);
-    for q in &points {
-        sx += q[0] - p[0];
-        sy += q[1] - p[1];
-    }
-    let (mx, my) = (sx / m, sy / m);
-    let (mut xx, mut xy, mut yy) = (0.0, 0.0, 0.0);
-    for q in &points {
-        let (dx, dy) = (q[0] - p[0] - mx, q[1] - p[1] - my);
-        xx += dx * dx;
-        xy += dx * dy;
-        yy += dy * dy;
-    }
-    let half_trace = (xx + yy) / 2.0;
-    let root = (((xx - yy) / 2.0).powi(2) + xy * xy).sqrt();
-    let (large, small) = (half_trace + root, (half_trace - root).max(0.0));
-    if large <= 0.0 {
-        return None;
-    }
-    let angle = 0.5 * (2.0 * xy).atan2(xx - yy);
-    Some((
-        [p[0] + mx, p[1] + my],
-        [angle.cos(), angle.sin()],
-        (small / large).sqrt(),
-        (small / m).sqrt(),
-    ))
-}
-
-/// Nearest samples by a breadth-first walk along Delaunay edges.
-struct Gather {
+/// Growing neighbourhoods of samples: the samples within a radius, gathered by a walk
+/// along Delaunay edges that stays inside the disk, the radius grown by [`GROWTH`] and the
+/// walk resumed where it stopped, so no sample is visited twice for one centre.
+struct Hood<'a> {
+    t: &'a Triangulation,
+    graph: Graph,
+    /// Each vertex's nearest-neighbour distance.
+    nearest: Vec<f64>,
     seen: Vec<u32>,
     stamp: u32,
+    /// Samples met outside the current disk, with their squared distance.
+    waiting: Vec<(f64, VertexId)>,
+    inside: Vec<VertexId>,
 }
 
-impl Gather {
-    fn new(n: usize) -> Gather {
-        Gather {
-            seen: vec![0; n],
+impl<'a> Hood<'a> {
+    fn new(t: &'a Triangulation) -> Hood<'a> {
+        let graph = Graph::new(t);
+        let nearest = (0..t.points().len())
+            .map(|i| {
+                let at = t.point(VertexId::from_index(i));
+                graph
+                    .around(VertexId::from_index(i))
+                    .iter()
+                    .map(|&q| distance(at, t.point(q)))
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect();
+        Hood {
+            t,
+            graph,
+            nearest,
+            seen: vec![0; t.points().len()],
             stamp: 0,
+            waiting: Vec::new(),
+            inside: Vec::new(),
         }
     }
 
-    /// About the `k` samples nearest `p` (not `p` itself) as `(squared distance, point)`,
-    /// nearest first (ties by coordinates): rings of Delaunay neighbours are gathered
-    /// until they hold twice `k` samples, then the nearest `k` kept.
-    fn nearest(&mut self, t: &Triangulation, p: VertexId, k: usize) -> Vec<(f64, Point)> {
-        self.stamp += 1;
+    /// The spacing of the samples around `p`: the median nearest-neighbour distance of `p`
+    /// and its Delaunay neighbours.
+    fn spacing(&self, p: VertexId) -> f64 {
+        let mut near: Vec<f64> = std::iter::once(p)
+            .chain(self.graph.around(p).iter().copied())
+            .map(|v| self.nearest[v.index()])
+            .filter(|d| d.is_finite())
+            .collect();
+        median(&mut near)
+    }
+
+    /// The fit of `p`: its neighbourhood of radius [`FIRST_RADIUS`] local spacings, grown
+    /// by [`GROWTH`] until it holds [`FEWEST`] samples and its flatness is at most `flat`,
+    /// or it holds [`MOST`], or [`STEPS`] radii were tried; then the flattest one fitted.
+    fn fit(&mut self, p: VertexId, flat: f64) -> Local {
+        let t = self.t;
         let at = t.point(p);
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.seen.fill(0);
+            self.stamp = 1;
+        }
         self.seen[p.index()] = self.stamp;
-        let mut ring = vec![p];
-        let mut found: Vec<VertexId> = Vec::new();
-        while !ring.is_empty() && found.len() < 2 * k {
-            let mut next = Vec::new();
-            for &v in &ring {
-                for q in t.neighbors(v) {
-                    if self.seen[q.index()] != self.stamp {
-                        self.seen[q.index()] = self.stamp;
-                        next.push(q);
+        self.waiting.clear();
+        self.waiting.push((0.0, p));
+        let mut moments = Moments::default();
+        let mut radius = FIRST_RADIUS * self.spacing(p);
+        let mut best: Option<Local> = None;
+        for _ in 0..STEPS {
+            let r2 = radius * radius;
+            let mut i = 0;
+            while i < self.waiting.len() {
+                if self.waiting[i].0 <= r2 {
+                    let (_, q) = self.waiting.swap_remove(i);
+                    self.inside.push(q);
+                } else {
+                    i += 1;
+                }
+            }
+            while let Some(q) = self.inside.pop() {
+                let x = t.point(q);
+                moments.add([x[0] - at[0], x[1] - at[1]]);
+                for &u in self.graph.around(q) {
+                    if self.seen[u.index()] != self.stamp {
+                        self.seen[u.index()] = self.stamp;
+                        let y = t.point(u);
+                        let d2 = (y[0] - at[0]).powi(2) + (y[1] - at[1]).powi(2);
+                        if d2 <= r2 {
+                            self.inside.push(u);
+                        } else {
+                            self.waiting.push((d2, u));
+                        }
                     }
                 }
             }
-            found.extend_from_slice(&next);
-            ring = next;
+            if moments.count >= FEWEST
+                && let Some(local) = moments.fit(at, radius)
+            {
+                if local.flatness <= flat {
+                    return local;
+                }
+                if best.is_none_or(|b| local.flatness < b.flatness) {
+                    best = Some(local);
+                }
+            }
+            if moments.count >= MOST || self.waiting.is_empty() {
+                break;
+            }
+            radius *= GROWTH;
         }
-        let mut near: Vec<(f64, Point)> = found
-            .iter()
-            .map(|&q| {
-                let x = t.point(q);
-                ((x[0] - at[0]).powi(2) + (x[1] - at[1]).powi(2), x)
-            })
-            .collect();
-        near.sort_by(|a, b| a.0.total_cmp(&b.0).then_with(|| lexicographic(a.1, b.1)));
-        near.truncate(k);
-        near
+        best.unwrap_or(Local {
+            projection: at,
+            moved: 0.0,
+            radius: 0.0,
+            flatness: f64::INFINITY,
+        })
     }
 }
 
-/// The distance from `v` to its nearest Delaunay neighbour.
-fn nearest_distance(t: &Triangulation, v: VertexId) -> f64 {
-    let at = t.point(v);
-    t.neighbors(v)
-        .iter()
-        .map(|&q| {
-            let x = t.point(q);
-            (x[0] - at[0]).hypot(x[1] - at[1])
-        })
-        .fold(f64::INFINITY, f64::min)
+/// The distance from `a` to `b`.
+fn distance(a: Point, b: Point) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
 /// The median of `values` (0 when empty).
