@@ -3,7 +3,7 @@
 //! per true curve, in order), pooled per kind of input and per method.
 //!
 //! ```text
-//! cargo run --release --example curves_eval -- [--sets] [--pictures DIR] [--data DIR]
+//! cargo run --release --example curves_eval -- [--sets] [--pictures DIR] [--data DIR] [--only NAME]
 //! ```
 //!
 //! The kinds:
@@ -26,7 +26,8 @@
 //!
 //! The external data are GPL material kept outside the repository: kinds whose files are
 //! absent are skipped (and said so). With `--sets` every set's score is printed; with
-//! `--pictures DIR` a picture of every result that is not exact goes to `DIR/SET-METHOD.png`.
+//! `--pictures DIR` a picture of every result that is not exact goes to `DIR/SET-METHOD.png`;
+//! `--only NAME` keeps the sets whose name contains NAME.
 //! Each set is also run under a second shuffle, and a method whose edges differ between the
 //! two is counted in the `unstable` column.
 
@@ -64,6 +65,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let data = value("--data").unwrap_or_else(|| PathBuf::from("../shared/data/external"));
     let pictures = value("--pictures");
     let per_set = args.iter().any(|a| a == "--sets");
+    let only = value("--only").map(|p| p.to_string_lossy().into_owned());
     if let Some(dir) = &pictures {
         std::fs::create_dir_all(dir)?;
     }
@@ -77,6 +79,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     open(&mut cases)?;
     junctions(&mut cases);
     bands(&mut cases);
+    if let Some(only) = &only {
+        cases.retain(|c| c.name.contains(only.as_str()));
+    }
     let mut kinds: Vec<&str> = Vec::new();
     for case in &cases {
         if !kinds.contains(&case.kind) {

@@ -167,3 +167,25 @@ fn a_thick_band_fits_to_its_centre_line() {
         c.len()
     );
 }
+
+/// Clean, sparse samples of two nested circles (90 and 45 samples) fit to two closed
+/// curves: a neighbourhood stops growing once curvature makes it rounder, so it does not
+/// take in the whole shape.
+#[test]
+fn fit_keeps_clean_sparse_circles_apart() {
+    let circle = |n: usize, r: f64, c: Point| -> Vec<Point> {
+        (0..n)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / n as f64;
+                [c[0] + r * a.cos(), c[1] + r * a.sin()]
+            })
+            .collect()
+    };
+    let mut points = circle(90, 2.0, [0.0, 0.0]);
+    points.extend(circle(45, 0.7, [0.3, 0.1]));
+    let t = Triangulation::new(&points).unwrap();
+    let r = reconstruct(&t, Method::Fit).unwrap();
+    let curves = &r.reconstruction.curves.curves;
+    assert_eq!(curves.len(), 2, "{curves:?}");
+    assert!(curves.iter().all(|c| c.closed), "{curves:?}");
+}

@@ -15,7 +15,7 @@ use super::boundary::Curve;
 use super::crust::CurveReconstruction;
 use super::strokes::{MIN_LOOP, StrokeOptions, strokes};
 use crate::delaunay::{Triangulation, TriangulationError, VertexId};
-use crate::geometry::{Point, lexicographic};
+use crate::geometry::{Point, distance_order, lexicographic};
 use std::collections::HashMap;
 
 /// The first neighbourhood radius tried, in local spacings (see [`fit`]).
@@ -27,9 +27,17 @@ pub const GROWTH: f64 = 1.5;
 /// Neighbourhood radii tried at most (the last is about 77 local spacings).
 pub const STEPS: usize = 10;
 
-/// A neighbourhood is fitted only when it holds at least this many samples (the sample
-/// itself included): fewer look flat by chance.
+/// A neighbourhood counts as flat when it holds at least this many samples (the sample
+/// itself included) and is flat ([`FLATNESS`]): a few noisy samples line up by chance.
+/// Only when no such neighbourhood is found does the first flat one of half as many
+/// count (a few clean samples on a tight curve, where a larger neighbourhood takes in
+/// other curves).
 pub const FEWEST: usize = 16;
+
+/// A neighbourhood stops growing once it is this many times rounder than the flattest
+/// one of its sample so far: noise averages out as a neighbourhood grows, curvature and
+/// other curves do not.
+pub const WORSE: f64 = 1.5;
 
 /// A neighbourhood stops growing once it holds this many samples.
 pub const MOST: usize = 256;
@@ -46,6 +54,11 @@ pub const THINNING: f64 = 3.0;
 /// the last sample placed is at least this many times the sum of their distances across
 /// it (the fitted curve's offsets); nearer ones could lie either side, so they are noise.
 pub const ORDER_MARGIN: f64 = 1.0;
+
+/// Two ends of the fitted skeleton that are each other's nearest are joined when they are at most
+/// this many times the larger of their neighbourhood radii apart: noise thins the
+/// projections unevenly (most at sharp tips), and a gap there is not a stroke end.
+pub const GAP_REACH: f64 = 2.0;
 
 /// A sample whose flattest neighbourhood is still rounder than this is an outlier.
 pub const OUTLIER_FLATNESS: f64 = 0.6;
@@ -209,7 +222,9 @@ pub fn fit(t: &Triangulation) -> Result<Fit, TriangulationError> {
         .collect();
     let positions: Vec<Point> = kept.iter().map(|&v| local(v).projection).collect();
     let sub = Triangulation::new(&positions)?;
-    let joined = strokes(&sub, &StrokeOptions::default());
+    let joined = close_gaps(&sub, strokes(&sub, &StrokeOptions::default()), |k| {
+        local(kept[k.index()]).radius
+    });
     // The sub-triangulation merges projections that coincide exactly onto one: the merged
     // ones are noise too.
     for &[merged, _] in sub.duplicates() {
@@ -465,7 +480,7 @@ impl<'a> Hood<'a> {
         self.waiting.push((0.0, p));
         let mut moments = Moments::default();
         let mut radius = FIRST_RADIUS * self.spacing(p);
-        let mut best: Option<Local> = None;
+        let (mut small, mut best): (Option<Local>, Option<Local>) = (None, None);
         for _ in 0..STEPS {
             let r2 = radius * radius;
             let mut i = 0;
@@ -493,14 +508,22 @@ impl<'a> Hood<'a> {
                     }
                 }
             }
-            if moments.count >= FEWEST
+            if moments.count >= FEWEST / 2
                 && let Some(local) = moments.fit(at, radius)
             {
-                if local.flatness <= flat {
+                if moments.count < FEWEST {
+                    if local.flatness <= flat {
+                        small = small.or(Some(local));
+                    }
+                } else if local.flatness <= flat {
                     return local;
-                }
-                if best.is_none_or(|b| local.flatness < b.flatness) {
-                    best = Some(local);
+                } else {
+                    match best {
+                        // Past its best scale: growing further takes in other curves.
+                        Some(b) if local.flatness > WORSE * b.flatness => break,
+                        Some(b) if b.flatness <= local.flatness => {}
+                        _ => best = Some(local),
+                    }
                 }
             }
             if moments.count >= MOST || self.waiting.is_empty() {
@@ -508,13 +531,74 @@ impl<'a> Hood<'a> {
             }
             radius *= GROWTH;
         }
-        best.unwrap_or(Local {
+        small.or(best).unwrap_or(Local {
             projection: at,
             moved: 0.0,
             radius: 0.0,
             flatness: f64::INFINITY,
         })
     }
+}
+
+/// `joined` with near ends joined (see [`GAP_REACH`]): each end of an open chain of the
+/// skeleton (on the samples of `sub`) picks the nearest other end within reach (ties by
+/// coordinates); ends that pick each other are joined. No direction is asked for: at a
+/// sharp tip the two sides' ends meet at an acute angle.
+fn close_gaps(
+    sub: &Triangulation,
+    joined: CurveReconstruction,
+    radius: impl Fn(VertexId) -> f64,
+) -> CurveReconstruction {
+    let n = sub.points().len();
+    let mut degree = vec![0u32; n];
+    let mut back = vec![None; n];
+    for &[a, b] in &joined.edges {
+        for (p, q) in [(a, b), (b, a)] {
+            degree[p.index()] += 1;
+            back[p.index()] = Some(q);
+        }
+    }
+    // The ends, by x, to find those within reach of each other by a sweep.
+    let mut ends: Vec<(VertexId, VertexId)> = (0..n)
+        .map(VertexId::from_index)
+        .filter(|p| degree[p.index()] == 1)
+        .filter_map(|p| Some((p, back[p.index()]?)))
+        .collect();
+    ends.sort_by(|a, b| lexicographic(sub.point(a.0), sub.point(b.0)));
+    let farthest = ends
+        .iter()
+        .map(|&(p, _)| GAP_REACH * radius(p))
+        .fold(0.0, f64::max);
+    let choice = |i: usize| -> Option<usize> {
+        let p = ends[i].0;
+        let at = sub.point(p);
+        let within = |j: &usize| (sub.point(ends[*j].0)[0] - at[0]).abs() <= farthest;
+        let before = (0..i).rev().take_while(within);
+        let after = (i + 1..ends.len()).take_while(within);
+        before
+            .chain(after)
+            .filter(|&j| {
+                let q = ends[j].0;
+                distance(at, sub.point(q)) <= GAP_REACH * radius(p).max(radius(q))
+            })
+            .min_by(|&x, &y| {
+                let (px, py) = (sub.point(ends[x].0), sub.point(ends[y].0));
+                distance_order(at, px, py).then_with(|| lexicographic(px, py))
+            })
+    };
+    let mut edges = joined.edges.clone();
+    for i in 0..ends.len() {
+        if let Some(j) = choice(i)
+            && i < j
+            && choice(j) == Some(i)
+        {
+            edges.push([ends[i].0, ends[j].0]);
+        }
+    }
+    if edges.len() == joined.edges.len() {
+        return joined;
+    }
+    CurveReconstruction::from_edges(edges)
 }
 
 /// The distance from `a` to `b`.
