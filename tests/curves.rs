@@ -147,9 +147,11 @@ fn a_thick_band_fits_to_its_centre_line() {
         fitted < 0.75 * input,
         "denoised points {fitted} off the centre line, input {input}"
     );
-    // Around the circle in one direction: the angles of the curve's vertices turn once.
+    // Around the circle in one direction: the angles of the curve's fitted vertices turn
+    // once.
     let angle = |v: outliner::delaunay::VertexId| {
-        let p = points[v.index()];
+        let k = r.denoised.binary_search_by_key(&v, |&(u, _)| u).unwrap();
+        let p = r.denoised[k].1;
         p[1].atan2(p[0])
     };
     let c = &curves.curves[0].vertices;
