@@ -110,7 +110,7 @@ pub fn noise_level(t: &Triangulation) -> f64 {
     let (mut moved, mut spacing) = (Vec::new(), Vec::new());
     for i in (0..t.points().len()).filter(|&i| t.is_vertex(i)) {
         let p = VertexId::from_index(i);
-        let local = hood.fit(p, f64::INFINITY);
+        let local = hood.fit(p, f64::INFINITY, FEWEST / 2);
         if local.flatness.is_finite() {
             moved.push(local.moved);
         }
@@ -192,7 +192,7 @@ pub fn fit(t: &Triangulation) -> Result<Fit, TriangulationError> {
     let locals: Vec<Option<Local>> = (0..n)
         .map(|i| {
             t.is_vertex(i)
-                .then(|| hood.fit(VertexId::from_index(i), FLATNESS))
+                .then(|| hood.fit(VertexId::from_index(i), FLATNESS, FEWEST))
         })
         .collect();
     let local = |v: VertexId| locals[v.index()].expect("a vertex has a fit");
@@ -465,9 +465,11 @@ impl<'a> Hood<'a> {
     }
 
     /// The fit of `p`: its neighbourhood of radius [`FIRST_RADIUS`] local spacings, grown
-    /// by [`GROWTH`] until it holds [`FEWEST`] samples and its flatness is at most `flat`,
-    /// or it holds [`MOST`], or [`STEPS`] radii were tried; then the flattest one fitted.
-    fn fit(&mut self, p: VertexId, flat: f64) -> Local {
+    /// by [`GROWTH`] until it holds `fewest` samples and its flatness is at most `flat`.
+    /// Growth also stops at [`MOST`] samples, after [`STEPS`] radii, or once a
+    /// neighbourhood is [`WORSE`] than the flattest so far; then the first flat one of at
+    /// least half of `fewest` samples is taken, else the flattest one.
+    fn fit(&mut self, p: VertexId, flat: f64, fewest: usize) -> Local {
         let t = self.t;
         let at = t.point(p);
         self.stamp = self.stamp.wrapping_add(1);
@@ -508,10 +510,10 @@ impl<'a> Hood<'a> {
                     }
                 }
             }
-            if moments.count >= FEWEST / 2
+            if moments.count >= fewest / 2
                 && let Some(local) = moments.fit(at, radius)
             {
-                if moments.count < FEWEST {
+                if moments.count < fewest {
                     if local.flatness <= flat {
                         small = small.or(Some(local));
                     }
