@@ -20,8 +20,8 @@
 //! SIZE (default 10⁶) points, one and two threads alternately, RUNS times (default 5),
 //! and prints the medians of the wall time and of the steps' time the summary line
 //! reports, with their ratios. `CLI_MEMORY_SKIP=delaunay:wkt:10000000,…` leaves runs out
-//! (`COMMAND:MODE:SIZE`: one that would not fit the machine's memory). Run either under `flock /work/coord/bench.lock` on a
-//! shared machine.
+//! (`COMMAND:MODE:SIZE`: one that would not fit the machine's memory). On a shared
+//! machine, run one benchmark at a time.
 
 use outliner::synth::clouds::uniform;
 use std::io::{BufWriter, Write};
