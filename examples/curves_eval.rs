@@ -29,11 +29,13 @@
 //! `--pictures DIR` a picture of every result that is not exact goes to `DIR/SET-METHOD.png`;
 //! `--only NAME` keeps the sets whose name contains NAME.
 //! Each set is also run under a second shuffle, and a method whose edges differ between the
-//! two is counted in the `unstable` column.
+//! two is counted in the `unstable` column. NN-crust and HNN-crust run as published and,
+//! as `nn-ends` and `hnn-ends`, with `open_ends`.
 
 use outliner::delaunay::Triangulation;
 use outliner::geometry::Point;
-use outliner::reconstruct::curve::{Method, reconstruct};
+use outliner::reconstruct::curve::{Method, reconstruct_with};
+use outliner::reconstruct::nn_crust::NeighbourOptions;
 use outliner::render::{CurveOverlays, Scene, png};
 use outliner::synth::drawn::{staircase_disk, t_junction};
 use outliner::synth::sample::{CurveSampling, Sample, TrueCurve, Truth, sample_curves};
@@ -88,6 +90,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             kinds.push(case.kind);
         }
     }
+    // Every method as published, then NN-crust and HNN-crust with open ends.
+    let open_ends = NeighbourOptions::default().with_open_ends(true);
+    let mut runs: Vec<(&str, Method, NeighbourOptions)> = Method::ALL
+        .iter()
+        .map(|&m| (m.name(), m, NeighbourOptions::default()))
+        .collect();
+    runs.insert(2, ("nn-ends", Method::NnCrust, open_ends));
+    runs.insert(4, ("hnn-ends", Method::HnnCrust, open_ends));
     // (kind, method) -> (sets, exact, right, unstable, false edges at true stroke ends)
     let mut table: BTreeMap<(&str, &str), [usize; 5]> = BTreeMap::new();
     if per_set {
@@ -112,8 +122,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let (points, truth, _) = shuffled(&case.points, &case.truth, 1);
         let (again, _, _) = shuffled(&case.points, &case.truth, 2);
         let (t, t2) = (Triangulation::new(&points)?, Triangulation::new(&again)?);
-        for method in Method::ALL {
-            let r = reconstruct(&t, method)?;
+        for &(label, method, options) in &runs {
+            let r = reconstruct_with(&t, method, &options)?;
             let s = score_curves(&truth, &r.reconstruction.index_edges());
             // Edges as pairs of coordinates: a duplicated point is merged onto whichever of
             // its copies comes first in the input, so indices may differ where points do not.
@@ -128,10 +138,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 e.sort_unstable();
                 e
             };
-            let other = reconstruct(&t2, method)?;
+            let other = reconstruct_with(&t2, method, &options)?;
             let stable = by_points(r.reconstruction.index_edges(), &points)
                 == by_points(other.reconstruction.index_edges(), &again);
-            let row = table.entry((case.kind, method.name())).or_default();
+            let row = table.entry((case.kind, label)).or_default();
             row[0] += 1;
             row[1] += usize::from(s.is_exact());
             row[2] += usize::from(s.topology_right());
@@ -144,7 +154,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     case.kind,
                     case.name,
                     points.len(),
-                    method.name(),
+                    label,
                     u8::from(s.is_exact()),
                     u8::from(s.topology_right()),
                     s.precision,
@@ -165,12 +175,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 && !s.is_exact()
             {
                 let scene = Scene::curves(&t, &r.reconstruction.curves, CurveOverlays::default());
-                let file = dir.join(format!("{}-{}.png", case.name, method.name()));
+                let file = dir.join(format!("{}-{label}.png", case.name));
                 png::save(&scene, 700, 700, &file)?;
             }
         }
     }
-    let methods: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+    let methods: Vec<&str> = runs.iter().map(|r| r.0).collect();
     println!(
         "\nexact / right topology per kind (sets shuffled); unstable = edges changed with the order"
     );

@@ -190,9 +190,49 @@ fn summary_line_counts_curves() {
     let want =
         "crust: 61 points (60 unique), 59 edges, 2 curves (1 closed, 1 open), 0 branch vertices, ";
     assert!(line.starts_with(want), "{line}");
-    // NN-crust keeps the open curve's ends open too (Dey and Kumar's rule alone joins each
-    // end to what lies beyond it: 61 edges, 2 branch vertices).
+    // Dey and Kumar's NN-crust joins each end of the open curve to what lies beyond it.
     let line = ok(&run(&["nn-crust", input.to_str().unwrap()]));
+    let want = "nn-crust: 61 points (60 unique), 61 edges, 3 curves (0 closed, 3 open), 2 branch vertices, ";
+    assert!(line.starts_with(want), "{line}");
+    // --open-ends leaves them open.
+    let line = ok(&run(&["nn-crust", "--open-ends", input.to_str().unwrap()]));
     let want = "nn-crust: 61 points (60 unique), 59 edges, 2 curves (1 closed, 1 open), 0 branch vertices, ";
     assert!(line.starts_with(want), "{line}");
+}
+
+/// `--open-ends` is named in the JSON's parameters of `nn-crust`, `hnn-crust` and `curve
+/// --method nn-crust`, left out without it, and refused by `curve` with a method that does
+/// not read it.
+#[test]
+fn open_ends_is_a_parameter_of_the_neighbour_methods() {
+    let dir = scratch("open-ends");
+    let input = points_file(&dir, true);
+    let input = input.to_str().unwrap();
+    let json = |args: &[&str]| -> Value { serde_json::from_str(&ok(&run(args))).unwrap() };
+    let plain = json(&["nn-crust", input, "--json"]);
+    assert_eq!(plain["parameters"].get("open_ends"), None);
+    assert_eq!(plain["edges"].as_array().unwrap().len(), 61);
+    for args in [
+        &["nn-crust", "--open-ends", input, "--json"][..],
+        &["hnn-crust", "--open-ends", input, "--json"],
+        &[
+            "curve",
+            "--method",
+            "nn-crust",
+            "--open-ends",
+            input,
+            "--json",
+        ],
+    ] {
+        let v = json(args);
+        assert_eq!(v["parameters"]["open_ends"], true, "{args:?}");
+        assert_eq!(v["edges"].as_array().unwrap().len(), 59, "{args:?}");
+    }
+    let refused = run(&["curve", "--open-ends", input]);
+    assert!(!refused.status.success());
+    let message = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        message.contains("--open-ends") && message.contains("auto"),
+        "{message}"
+    );
 }

@@ -5,7 +5,8 @@
 
 use outliner::delaunay::Triangulation;
 use outliner::geometry::Point;
-use outliner::reconstruct::curve::{Method, reconstruct};
+use outliner::reconstruct::curve::{Method, reconstruct, reconstruct_with};
+use outliner::reconstruct::nn_crust::{NeighbourOptions, nn_crust};
 use outliner::synth::sample::{CurveSampling, Sample, sample_curves};
 use outliner::synth::score::score_curves;
 use outliner::synth::shapes::{self, ShapeKind};
@@ -292,7 +293,8 @@ fn drawings() -> Vec<(&'static str, Vec<Vec<Point>>)> {
 }
 
 /// At every end of every stroke of a clean drawing the only edge is the one along the
-/// stroke: no edge across the gap to the other end, to another stroke, or beyond.
+/// stroke: no edge across the gap to the other end, to another stroke, or beyond (for
+/// NN-crust and HNN-crust with `open_ends`).
 #[test]
 fn stroke_ends_of_clean_drawings_get_no_edge() {
     for (name, strokes) in drawings() {
@@ -304,13 +306,18 @@ fn stroke_ends_of_clean_drawings_get_no_edge() {
             ends.extend([(first, first + 1), (last, last - 1)]);
             first = last + 1;
         }
+        let t = Triangulation::new(&points).unwrap();
+        let options = NeighbourOptions::default().with_open_ends(true);
         for method in [
             Method::NnCrust,
             Method::HnnCrust,
             Method::Strokes,
             Method::Auto,
         ] {
-            let got = edges(&points, method);
+            let got = reconstruct_with(&t, method, &options)
+                .unwrap()
+                .reconstruction
+                .index_edges();
             for &(end, next) in &ends {
                 let at: Vec<[usize; 2]> =
                     got.iter().copied().filter(|e| e.contains(&end)).collect();
@@ -323,4 +330,48 @@ fn stroke_ends_of_clean_drawings_get_no_edge() {
             }
         }
     }
+}
+
+/// Without options NN-crust and HNN-crust are the published methods: Dey and Kumar's
+/// NN-crust joins the stroke ends of these drawings to what lies beyond them (this test
+/// fails if the open-ends rule becomes the default).
+#[test]
+fn nn_crust_is_dey_and_kumar_unless_asked_to_keep_ends_open() {
+    let (mut joined, mut hnn_joined) = (0, 0);
+    for (name, strokes) in drawings() {
+        let points: Vec<Point> = strokes.iter().flatten().copied().collect();
+        let t = Triangulation::new(&points).unwrap();
+        let published = nn_crust(&t).index_edges();
+        assert_eq!(published, edges(&points, Method::NnCrust), "{name}");
+        // The edges at a stroke end that do not run along its stroke.
+        let (mut first, mut ends) = (0, Vec::new());
+        for s in &strokes {
+            ends.extend([
+                [first, first + 1],
+                [first + s.len() - 1, first + s.len() - 2],
+            ]);
+            first += s.len();
+        }
+        let at_ends = |edges: &[[usize; 2]]| {
+            edges
+                .iter()
+                .filter(|e| {
+                    ends.iter()
+                        .any(|&[end, next]| e.contains(&end) && !e.contains(&next))
+                })
+                .count()
+        };
+        joined += at_ends(&published);
+        hnn_joined += at_ends(&edges(&points, Method::HnnCrust));
+    }
+    assert!(
+        joined >= 5,
+        "Dey and Kumar's rule joined only {joined} stroke ends"
+    );
+    // HNN-crust joins two ends that are each other's half-neighbours (the parallel
+    // strokes' ends, across).
+    assert!(
+        hnn_joined >= 2,
+        "HNN-crust joined only {hnn_joined} stroke ends"
+    );
 }

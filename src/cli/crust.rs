@@ -12,7 +12,7 @@ use outliner::io::geojson::CoordinateCurve;
 use outliner::io::json::Output;
 use outliner::io::raster::PixelMode;
 use outliner::reconstruct::crust::{CrustError, CurveReconstruction, crust_report};
-use outliner::reconstruct::nn_crust::nn_crust;
+use outliner::reconstruct::nn_crust::{NeighbourOptions, nn_crust_with};
 use outliner::render::{CurveOverlays, Scene};
 use std::time::Instant;
 
@@ -32,6 +32,16 @@ pub struct CurveArgs {
     pub run: RunArgs,
 }
 
+/// Options of `nn-crust`.
+#[derive(Debug, Args)]
+pub struct NnCrustArgs {
+    #[command(flatten)]
+    pub ends: super::curve::OpenEndsArgs,
+
+    #[command(flatten)]
+    pub curve: CurveArgs,
+}
+
 /// Which curve reconstruction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CurveMethod {
@@ -45,8 +55,10 @@ pub enum CurveMethod {
 pub struct Curves<'a> {
     /// The reconstruction.
     pub method: CurveMethod,
-    /// Its options.
+    /// Its drawing options.
     pub args: &'a CurveArgs,
+    /// NN-crust's options (the crust has none).
+    pub options: NeighbourOptions,
 }
 
 impl Method for Curves<'_> {
@@ -68,10 +80,13 @@ impl Method for Curves<'_> {
             CurveMethod::Crust => crust_report(t)
                 .map(|r| r.reconstruction)
                 .map_err(|e: CrustError| CliError::Usage(format!("{}: {e}", job.input)))?,
-            CurveMethod::NnCrust => nn_crust(t),
+            CurveMethod::NnCrust => nn_crust_with(t, &self.options),
         };
         let times = vec![(self.name(), ms(clock))];
-        let out = output(self.name(), t, &result);
+        let mut out = output(self.name(), t, &result);
+        if self.options.open_ends {
+            out = out.with_parameter("open_ends", true);
+        }
         let picture = if job.want.picture {
             let overlays = CurveOverlays::default()
                 .with_voronoi(self.args.show_voronoi)

@@ -8,7 +8,8 @@ use super::error::CliError;
 use super::pipeline::{Job, Method as PipelineMethod, Solution, ms};
 use clap::Args;
 use outliner::io::json::{Denoised, LeftOut};
-use outliner::reconstruct::curve::{Method, reconstruct};
+use outliner::reconstruct::curve::{Method, reconstruct_with};
+use outliner::reconstruct::nn_crust::NeighbourOptions;
 use outliner::render::{CurveOverlays, Scene};
 use std::time::Instant;
 
@@ -25,10 +26,44 @@ pub struct CurveCommandArgs {
     pub show_delaunay: bool,
 
     #[command(flatten)]
+    pub ends: OpenEndsArgs,
+
+    #[command(flatten)]
     pub run: RunArgs,
 }
 
-/// Options of `hnn-crust`, `strokes` and `fit`.
+/// The stroke-end option of `nn-crust`, `hnn-crust` and `curve --method nn-crust|hnn-crust`.
+#[derive(Debug, Args)]
+pub struct OpenEndsArgs {
+    /// Keep the ends of open strokes open (nn-crust, hnn-crust; a rule of outliner's own,
+    /// off by default, where the published methods add an edge from a stroke end to
+    /// whatever lies beyond it): nn-crust keeps a half-neighbour edge only where its far
+    /// end chose it too (or has room for it) and it does not jump a gap 2.5 times the
+    /// nearest-neighbour edges at both its ends, then joins facing ends and T-junctions;
+    /// hnn-crust refuses a half-neighbour edge 2.5 times longer than the edges at both
+    /// its ends.
+    #[arg(long)]
+    pub open_ends: bool,
+}
+
+impl OpenEndsArgs {
+    /// The library's options.
+    pub fn options(&self) -> NeighbourOptions {
+        NeighbourOptions::default().with_open_ends(self.open_ends)
+    }
+}
+
+/// Options of `hnn-crust`.
+#[derive(Debug, Args)]
+pub struct HnnCrustArgs {
+    #[command(flatten)]
+    pub ends: OpenEndsArgs,
+
+    #[command(flatten)]
+    pub named: NamedCurveArgs,
+}
+
+/// Options of `strokes` and `fit`.
 #[derive(Debug, Args)]
 pub struct NamedCurveArgs {
     /// In .png and .svg output, draw the Delaunay edges under the curves.
@@ -54,6 +89,26 @@ pub struct CurveCommand {
     pub method: Method,
     /// Whether pictures show the Delaunay edges.
     pub show_delaunay: bool,
+    /// NN-crust's and HNN-crust's options.
+    pub options: NeighbourOptions,
+}
+
+impl CurveCommand {
+    /// The `curve` command: `--open-ends` is refused with a method that does not read it.
+    pub fn curve(args: &CurveCommandArgs) -> Result<CurveCommand, CliError> {
+        if args.ends.open_ends && !matches!(args.method, Method::NnCrust | Method::HnnCrust) {
+            return Err(CliError::Usage(format!(
+                "--open-ends is an option of --method nn-crust and hnn-crust, not of {}",
+                args.method.name()
+            )));
+        }
+        Ok(CurveCommand {
+            command: "curve",
+            method: args.method,
+            show_delaunay: args.show_delaunay,
+            options: args.ends.options(),
+        })
+    }
 }
 
 impl PipelineMethod for CurveCommand {
@@ -64,7 +119,7 @@ impl PipelineMethod for CurveCommand {
     fn solve(&self, job: &Job<'_>) -> Result<Solution, CliError> {
         let t = job.triangulation()?;
         let clock = Instant::now();
-        let result = reconstruct(t, self.method)
+        let result = reconstruct_with(t, self.method, &self.options)
             .map_err(|e| CliError::Usage(format!("{}: {e}", job.input)))?;
         let times = vec![(result.method, ms(clock))];
         let r = &result.reconstruction;
@@ -72,6 +127,9 @@ impl PipelineMethod for CurveCommand {
             .with_parameter("method", result.method)
             .with_parameter("requested", self.method.name())
             .with_parameter("reason", result.reason.as_str());
+        if self.options.open_ends {
+            out = out.with_parameter("open_ends", true);
+        }
         let index = |v: &[outliner::delaunay::VertexId]| v.iter().map(|v| v.index()).collect();
         out.left_out = Some(LeftOut {
             noise: index(&result.noise),

@@ -26,6 +26,7 @@ mod targets;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use crust::{CurveMethod, Curves};
+use outliner::reconstruct::nn_crust::NeighbourOptions;
 use pipeline::run;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -63,15 +64,16 @@ pub enum Command {
     /// points and their Voronoi vertices that join two points, as ordered curves.
     Crust(crust::CurveArgs),
     /// The NN-crust (Dey & Kumar): each point's nearest-neighbour and half-neighbour edges,
-    /// as ordered curves.
-    NnCrust(crust::CurveArgs),
+    /// as ordered curves (--open-ends: stroke ends kept open).
+    NnCrust(crust::NnCrustArgs),
     /// Curves from real samples: measures the input (noise, density, how strokes come out)
     /// and picks a method, or runs the one named by --method; the JSON says which ran, why,
     /// and which points were left out as noise or outliers.
     Curve(curve::CurveCommandArgs),
     /// The HNN-crust (Ohrhallinger, Mitchell & Wimmer): nearest-neighbour edges, then
-    /// half-neighbour edges only where a point lacks its second, never a third.
-    HnnCrust(curve::NamedCurveArgs),
+    /// half-neighbour edges only where a point lacks its second, never a third
+    /// (--open-ends: none across the gap between stroke ends).
+    HnnCrust(curve::HnnCrustArgs),
     /// Strokes: shortest edges first, at most two per point, no edge much longer than
     /// its neighbours (stroke ends stay open), T-junctions joined.
     Strokes(curve::NamedCurveArgs),
@@ -364,6 +366,7 @@ pub fn main() -> ExitCode {
 fn named(
     name: &'static str,
     args: &curve::NamedCurveArgs,
+    options: NeighbourOptions,
 ) -> Result<curve::CurveCommand, CliError> {
     let method = outliner::reconstruct::curve::Method::from_name(name)
         .ok_or_else(|| CliError::Usage(format!("unknown curve method {name}")))?;
@@ -371,6 +374,7 @@ fn named(
         command: name,
         method,
         show_delaunay: args.show_delaunay,
+        options,
     })
 }
 
@@ -391,27 +395,31 @@ pub fn execute(cli: &Cli) -> Result<(), CliError> {
             let method = Curves {
                 method: CurveMethod::Crust,
                 args,
+                options: NeighbourOptions::default(),
             };
             run(&method, &args.run, cli.quiet)
         }
         Command::NnCrust(args) => {
             let method = Curves {
                 method: CurveMethod::NnCrust,
-                args,
+                args: &args.curve,
+                options: args.ends.options(),
             };
+            run(&method, &args.curve.run, cli.quiet)
+        }
+        Command::Curve(args) => run(&curve::CurveCommand::curve(args)?, &args.run, cli.quiet),
+        Command::HnnCrust(args) => {
+            let method = named("hnn-crust", &args.named, args.ends.options())?;
+            run(&method, &args.named.run, cli.quiet)
+        }
+        Command::Strokes(args) => {
+            let method = named("strokes", args, NeighbourOptions::default())?;
             run(&method, &args.run, cli.quiet)
         }
-        Command::Curve(args) => {
-            let method = curve::CurveCommand {
-                command: "curve",
-                method: args.method,
-                show_delaunay: args.show_delaunay,
-            };
+        Command::Fit(args) => {
+            let method = named("fit", args, NeighbourOptions::default())?;
             run(&method, &args.run, cli.quiet)
         }
-        Command::HnnCrust(args) => run(&named("hnn-crust", args)?, &args.run, cli.quiet),
-        Command::Strokes(args) => run(&named("strokes", args)?, &args.run, cli.quiet),
-        Command::Fit(args) => run(&named("fit", args)?, &args.run, cli.quiet),
         Command::Demo(args) => demo::run(args, cli.quiet),
         Command::Sample(args) => sample::run(args, cli.quiet),
         Command::Eval(args) => eval::run(args),

@@ -5,9 +5,9 @@
 
 use super::crust::{CrustError, CurveReconstruction, crust};
 use super::fit::fit;
-use super::hnn_crust::hnn_crust;
+use super::hnn_crust::hnn_crust_with;
 use super::links::longer;
-use super::nn_crust::nn_crust;
+use super::nn_crust::{NeighbourOptions, nn_crust_with};
 use super::strokes::{StrokeOptions, strokes};
 use crate::delaunay::{Triangulation, VertexId};
 use crate::geometry::Point;
@@ -17,9 +17,9 @@ use crate::geometry::Point;
 pub enum Method {
     /// [`crust`] (Amenta, Bern & Eppstein).
     Crust,
-    /// [`nn_crust`] (Dey & Kumar).
+    /// [`nn_crust`](super::nn_crust::nn_crust) (Dey & Kumar).
     NnCrust,
-    /// [`hnn_crust`] (Ohrhallinger, Mitchell & Wimmer).
+    /// [`hnn_crust`](super::hnn_crust::hnn_crust) (Ohrhallinger, Mitchell & Wimmer).
     HnnCrust,
     /// [`strokes`]: open curves, corners, T-junctions.
     Strokes,
@@ -106,6 +106,38 @@ pub struct CurveResult {
 /// # }
 /// ```
 pub fn reconstruct(t: &Triangulation, method: Method) -> Result<CurveResult, CrustError> {
+    reconstruct_with(t, method, &NeighbourOptions::default())
+}
+
+/// Runs `method` on the samples of `t`, [`Method::NnCrust`] and [`Method::HnnCrust`] with
+/// `options` ([`nn_crust_with`], [`hnn_crust_with`]); the other methods do not read them.
+///
+/// # Errors
+/// As [`reconstruct`].
+///
+/// # Example
+/// ```
+/// use outliner::delaunay::Triangulation;
+/// use outliner::reconstruct::curve::{Method, reconstruct, reconstruct_with};
+/// use outliner::reconstruct::nn_crust::NeighbourOptions;
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// // A U: two arms 0.6 apart, sampled 0.1 apart; Dey and Kumar close its opening.
+/// let mut points: Vec<[f64; 2]> = (0..=10).map(|i| [0.0, i as f64 * 0.1]).collect();
+/// points.extend((1..6).map(|i| [i as f64 * 0.1, 0.0]));
+/// points.extend((0..=10).map(|i| [0.6, i as f64 * 0.1]));
+/// let t = Triangulation::new(&points)?;
+/// assert_eq!(reconstruct(&t, Method::NnCrust)?.reconstruction.edges.len(), 27);
+/// let options = NeighbourOptions::default().with_open_ends(true);
+/// let r = reconstruct_with(&t, Method::NnCrust, &options)?;
+/// assert_eq!(r.reconstruction.edges.len(), 26);
+/// # Ok(())
+/// # }
+/// ```
+pub fn reconstruct_with(
+    t: &Triangulation,
+    method: Method,
+    options: &NeighbourOptions,
+) -> Result<CurveResult, CrustError> {
     let plain = |reconstruction: CurveReconstruction, method: Method| CurveResult {
         reconstruction,
         method: method.name(),
@@ -114,8 +146,8 @@ pub fn reconstruct(t: &Triangulation, method: Method) -> Result<CurveResult, Cru
     };
     let mut result = match method {
         Method::Crust => plain(crust(t)?, method),
-        Method::NnCrust => plain(nn_crust(t), method),
-        Method::HnnCrust => plain(hnn_crust(t), method),
+        Method::NnCrust => plain(nn_crust_with(t, options), method),
+        Method::HnnCrust => plain(hnn_crust_with(t, options), method),
         Method::Strokes => plain(strokes(t, &StrokeOptions::default()), method),
         Method::Fit => fitted(t)?,
         Method::Auto => auto(t)?,

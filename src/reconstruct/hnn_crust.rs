@@ -4,7 +4,7 @@
 
 use super::crust::CurveReconstruction;
 use super::links::{Links, longer, sort_by_length};
-use super::nn_crust::neighbours;
+use super::nn_crust::{NeighbourOptions, neighbours};
 use super::strokes::StrokeOptions;
 use crate::delaunay::{Triangulation, VertexId};
 use crate::geometry::{Angle, angle, distance_order, lexicographic};
@@ -15,9 +15,7 @@ use crate::geometry::{Angle, angle, distance_order, lexicographic};
 /// 2. Every sample that has exactly one edge after step 1 proposes its half-neighbour: the
 ///    nearest Delaunay neighbour `r` with the angle `q, p, r` at least 90°, `q` being its
 ///    one neighbour. The proposals are taken shortest first, each only while both its
-///    ends have fewer than two edges, and not when it is more than
-///    [`StrokeOptions::gap`] times as long as the edge already at each of its ends (two
-///    stroke ends facing each other across a gap, such as the opening of an arc).
+///    ends have fewer than two edges.
 ///
 /// Where NN-crust joins every sample to its half-neighbour (so a sample that is the
 /// half-neighbour of several gets more than two edges, and every stroke end gets an edge
@@ -29,6 +27,10 @@ use crate::geometry::{Angle, angle, distance_order, lexicographic};
 ///
 /// Ties in distance are broken by coordinates (never by index) and the angle test is
 /// exact, so the result does not depend on the order of the input.
+///
+/// Two stroke ends facing each other across a gap (the opening of an arc) can still be
+/// each other's half-neighbours and get joined; [`hnn_crust_with`] with
+/// [`open_ends`](NeighbourOptions::open_ends) refuses such edges.
 ///
 /// # Complexity
 /// A pass over the Delaunay neighbours and a sort of at most n proposals: O(n log n)
@@ -51,6 +53,35 @@ use crate::geometry::{Angle, angle, distance_order, lexicographic};
 /// # }
 /// ```
 pub fn hnn_crust(t: &Triangulation) -> CurveReconstruction {
+    hnn_crust_with(t, &NeighbourOptions::default())
+}
+
+/// The HNN-crust of the samples of `t` with `options`: [`hnn_crust`] by default.
+///
+/// With [`open_ends`](NeighbourOptions::open_ends) (not in the paper) a half-neighbour
+/// edge is refused when it is more than [`StrokeOptions::gap`] times as long as the edge
+/// already at each of its ends that has one: the gap between two stroke ends, not the
+/// next stretch of a curve. It can cut a true edge only where a stretch is sampled 2.5
+/// times more sparsely than at both its ends.
+///
+/// # Example
+/// ```
+/// use outliner::delaunay::Triangulation;
+/// use outliner::reconstruct::hnn_crust::{hnn_crust, hnn_crust_with};
+/// use outliner::reconstruct::nn_crust::NeighbourOptions;
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// // A U of two long arms 0.1 apart along, their ends 0.6 apart across the opening.
+/// let mut points: Vec<[f64; 2]> = (0..=10).map(|i| [0.0, i as f64 * 0.1]).collect();
+/// points.extend((1..6).map(|i| [i as f64 * 0.1, 0.0]));
+/// points.extend((0..=10).map(|i| [0.6, i as f64 * 0.1]));
+/// let t = Triangulation::new(&points)?;
+/// assert!(hnn_crust(&t).curves.curves[0].closed);
+/// let open = hnn_crust_with(&t, &NeighbourOptions::default().with_open_ends(true));
+/// assert!(!open.curves.curves[0].closed);
+/// # Ok(())
+/// # }
+/// ```
+pub fn hnn_crust_with(t: &Triangulation, options: &NeighbourOptions) -> CurveReconstruction {
     let n = t.points().len();
     let mut links = Links::new(n);
     let mut around = Vec::new();
@@ -98,7 +129,7 @@ pub fn hnn_crust(t: &Triangulation) -> CurveReconstruction {
         if links.degree(p) < 2
             && links.degree(r) < 2
             && !links.linked(p, r)
-            && !across_a_gap(&links, p, r)
+            && !(options.open_ends && across_a_gap(&links, p, r))
         {
             links.link(p, r);
         }

@@ -9,26 +9,35 @@ use crate::geometry::{Angle, angle, distance_order, lexicographic};
 use crate::parallel;
 use std::cmp::Ordering;
 
-/// The NN-crust of the samples of `t`: for each sample p, the edge pq to its nearest
-/// neighbour q, and the shortest edge pr with ∠qpr ≥ 90° (the half-neighbour edge) where
-/// there is one and r agrees: it chose p too (as its nearest neighbour or its
-/// half-neighbour), or it has no half-neighbour of its own (one edge chosen, room for
-/// another); and, unless p is the nearest neighbour of r, pr is at most
-/// [`StrokeOptions::gap`] times the nearest-neighbour edge of p or of r.
+/// Options of [`nn_crust_with`] and of
+/// [`hnn_crust_with`](super::hnn_crust::hnn_crust_with).
 ///
-/// These conditions keep stroke ends open. At the end p of an open curve the
-/// half-neighbour is whatever lies beyond the end: a sample r in the middle of another
-/// stretch that has chosen its own two neighbours, or the other end of an arc across its
-/// opening; Dey and Kumar's rule adds pr anyway (a spurious edge, and a branch vertex, at
-/// nearly every stroke end). Where the NN-crust is the polygonal reconstruction the
-/// agreement changes nothing: every sample has exactly two edges and every edge it chose is
-/// one of them, so an edge that r did not choose leaves r only one choice (its other
-/// edge), and r agrees. The gap condition cuts a true edge only where a stretch is sampled
-/// more than 2.5 times as sparsely as at both its ends. Ends left with one edge are then
-/// joined as [`strokes`](super::strokes) joins them: two ends that face each other across
-/// a short gap (a dashed curve; see [`StrokeOptions::bridge`]), and an end to the middle of a stroke it runs into
-/// (a T-junction: the stroke runs across, it lies ahead within
-/// [`StrokeOptions::gap`] times the end's edge; see [`strokes`](super::strokes)).
+/// The default is the published method. `open_ends` adds a rule of this crate's own that
+/// keeps the ends of open strokes open (see [`nn_crust_with`] and
+/// [`hnn_crust_with`](super::hnn_crust::hnn_crust_with) for what it does to each).
+///
+/// ```
+/// use outliner::reconstruct::nn_crust::NeighbourOptions;
+/// assert!(!NeighbourOptions::default().open_ends);
+/// assert!(NeighbourOptions::default().with_open_ends(true).open_ends);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct NeighbourOptions {
+    /// Keep stroke ends open (off: the published method).
+    pub open_ends: bool,
+}
+
+impl NeighbourOptions {
+    /// These options with `open_ends` set to `on`.
+    pub fn with_open_ends(mut self, on: bool) -> NeighbourOptions {
+        self.open_ends = on;
+        self
+    }
+}
+
+/// The NN-crust of the samples of `t` (Dey and Kumar's): for each sample p, the edge pq
+/// to its nearest neighbour q, and the shortest edge pr with ∠qpr ≥ 90° (the
+/// half-neighbour edge) where there is one.
 ///
 /// Both edges are Delaunay edges (a nearest neighbour and a half-neighbour are Delaunay
 /// neighbours), so only the neighbours of p in `t` are examined.
@@ -44,8 +53,11 @@ use std::cmp::Ordering;
 ///   gives the chain of the points.
 ///
 /// A sample can be the nearest neighbour of several others, so a vertex may have more than
-/// two edges on arbitrary input (they are reported as branch vertices, as are T-junctions);
-/// on an ε-sample with ε < 1/3 every vertex has exactly two.
+/// two edges on arbitrary input (they are reported as branch vertices); on an ε-sample with
+/// ε < 1/3 every vertex has exactly two. At the end of an open curve the half-neighbour is
+/// whatever lies beyond the end, so Dey and Kumar's rule adds an edge (and a branch vertex)
+/// at nearly every stroke end; [`nn_crust_with`] with
+/// [`open_ends`](NeighbourOptions::open_ends) keeps them open.
 ///
 /// # Algorithm
 /// Dey & Kumar, *A simple provable algorithm for curve reconstruction* (SODA 1999): for an
@@ -53,8 +65,7 @@ use std::cmp::Ordering;
 /// reconstruction (each sample joined to its two neighbours along its curve).
 ///
 /// # Complexity
-/// One pass over the half-edges of `t`, and one over the Delaunay neighbours of the
-/// stroke ends: O(n) after the triangulation.
+/// One pass over the half-edges of `t`: O(n) after the triangulation.
 ///
 /// # Example
 /// ```
@@ -73,16 +84,78 @@ use std::cmp::Ordering;
 /// # }
 /// ```
 pub fn nn_crust(t: &Triangulation) -> CurveReconstruction {
+    nn_crust_with(t, &NeighbourOptions::default())
+}
+
+/// The NN-crust of the samples of `t` with `options`: [`nn_crust`] by default.
+///
+/// With [`open_ends`](NeighbourOptions::open_ends) a half-neighbour edge pr is kept only
+/// where r agrees: it chose p too (as its nearest neighbour or its half-neighbour), or it
+/// has no half-neighbour of its own (one edge chosen, room for another); and, unless p is
+/// the nearest neighbour of r, pr is at most [`StrokeOptions::gap`] times the
+/// nearest-neighbour edge of p or of r. At the end p of an open curve the half-neighbour
+/// is a sample r in the middle of another stretch that has chosen its own two neighbours,
+/// or the other end of an arc across its opening: these conditions leave p open. Where
+/// the NN-crust is the polygonal reconstruction the agreement changes nothing: every
+/// sample has exactly two edges and every edge it chose is one of them, so an edge that r
+/// did not choose leaves r only one choice (its other edge), and r agrees. The gap
+/// condition cuts a true edge only where a stretch is sampled more than 2.5 times as
+/// sparsely as at both its ends. Ends left with one edge are then joined as
+/// [`strokes`](super::strokes) joins them: two ends that face each other across a short
+/// gap (a dashed curve; see [`StrokeOptions::bridge`]), and an end to the middle of a
+/// stroke it runs into (a T-junction: the stroke runs across, it lies ahead within
+/// [`StrokeOptions::gap`] times the end's edge).
+///
+/// # Complexity
+/// As [`nn_crust`], plus one pass over the Delaunay neighbours of the stroke ends.
+///
+/// # Example
+/// ```
+/// use outliner::delaunay::Triangulation;
+/// use outliner::reconstruct::nn_crust::{NeighbourOptions, nn_crust, nn_crust_with};
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// // Two parallel strokes of 11 samples, 0.1 apart along and 0.5 across.
+/// let points: Vec<[f64; 2]> = (0..22).map(|i| [(i % 11) as f64 * 0.1, (i / 11) as f64 * 0.5]).collect();
+/// let t = Triangulation::new(&points)?;
+/// // Dey and Kumar join each end to the end across: one closed loop.
+/// let published = nn_crust(&t);
+/// assert_eq!(published.edges.len(), 22);
+/// assert!(published.curves.curves.len() == 1 && published.curves.curves[0].closed);
+/// // With open ends, two open strokes.
+/// let open = nn_crust_with(&t, &NeighbourOptions::default().with_open_ends(true));
+/// assert_eq!(open.edges.len(), 20);
+/// assert_eq!(open.curves.curves.len(), 2);
+/// # Ok(())
+/// # }
+/// ```
+pub fn nn_crust_with(t: &Triangulation, options: &NeighbourOptions) -> CurveReconstruction {
     let vertices = vertices_in_mesh_order(t);
     // Each vertex's choice reads the triangulation only: the vertices split over threads.
     let chosen = parallel::map_with(&vertices, Vec::new, |around, &p| {
         neighbours(t, p, around);
         nearest_and_half(t, p, around)
     });
+    if !options.open_ends {
+        let mut edges: Vec<[VertexId; 2]> = Vec::with_capacity(2 * vertices.len());
+        for (&p, (nearest, half)) in vertices.iter().zip(chosen) {
+            edges.extend(nearest.into_iter().chain(half).map(|q| [p, q]));
+        }
+        return CurveReconstruction::from_edges(edges);
+    }
     let mut choice: Vec<[Option<VertexId>; 2]> = vec![[None; 2]; t.points().len()];
     for (&p, (nearest, half)) in vertices.iter().zip(chosen) {
         choice[p.index()] = [nearest, half];
     }
+    open_ends(t, &vertices, &choice)
+}
+
+/// The edges of the NN-crust with open ends (see [`nn_crust_with`]) from each vertex's
+/// nearest neighbour and half-neighbour.
+fn open_ends(
+    t: &Triangulation,
+    vertices: &[VertexId],
+    choice: &[[Option<VertexId>; 2]],
+) -> CurveReconstruction {
     // r agrees to the edge from p when it chose p too, or when it chose one edge only (no
     // half-neighbour: a sharp corner), leaving room for a second.
     let agrees = |r: VertexId, p: VertexId| {
@@ -101,7 +174,7 @@ pub fn nn_crust(t: &Triangulation) -> CurveReconstruction {
         s != p && longer(t, [p, r], gap, [p, q]) && longer(t, [p, r], gap, [r, s])
     };
     let mut edges: Vec<[VertexId; 2]> = Vec::with_capacity(2 * vertices.len());
-    for &p in &vertices {
+    for &p in vertices {
         let [nearest, half] = choice[p.index()];
         edges.extend(nearest.map(|q| [p, q]));
         edges.extend(
