@@ -833,3 +833,102 @@ fn converts_to_geo_types() {
         );
     }
 }
+
+/// The filtration of a point set scaled by 2^k, from the subnormals to the top of the
+/// doubles: the same spectrum up to the factor (each radius the one at scale 1 times 2^k,
+/// to the subnormals' rounding), the optimal radius the same critical value by rank, the
+/// same classification of every simplex, and a general-mode collinear chain likewise.
+/// Squared radii near 2⁹⁹⁶ overflowed to infinity (a rose came out as its convex hull).
+#[test]
+fn the_filtration_is_the_same_at_every_scale() {
+    let times = |x: f64, k: i32| x * 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
+    // Integer points (exact at every scale, 2⁻¹⁰⁶⁰ included).
+    let rose: Vec<Point> = (0..80)
+        .map(|i| {
+            let t = i as f64 / 80.0 * std::f64::consts::TAU;
+            let r = 3000.0 * (3.0 * t).cos();
+            [
+                (r * t.cos()).round() + (i % 7) as f64,
+                (r * t.sin()).round(),
+            ]
+        })
+        .collect();
+    let line: Vec<Point> = [0.0, 1.0, 3.0, 7.0].iter().map(|&x| [x, 2.0 * x]).collect();
+    let base = Triangulation::new(&rose).unwrap();
+    let base_alpha = AlphaFiltration::new(&base);
+    let base_spectrum: Vec<f64> = base_alpha.spectrum().map(|r| r.radius()).collect();
+    let rank = |spectrum: &[f64], r: f64| spectrum.iter().position(|&s| s == r);
+    let base_optimal: Vec<Option<usize>> = (1..4)
+        .map(|k| {
+            rank(
+                &base_spectrum,
+                base_alpha.optimal_radius(k).unwrap().radius(),
+            )
+        })
+        .collect();
+    assert!(base_optimal.iter().all(Option::is_some));
+    // By the edges' ends: the mesh is the same, its slots may be stored in another order.
+    let classes = |alpha: &AlphaFiltration, r: Radius| {
+        let t = alpha.triangulation();
+        let mut out: Vec<(usize, usize, Classification)> = (0..t.half_edge_count())
+            .map(outliner::delaunay::HalfEdgeId::from_index)
+            .filter(|&h| !t.origin(h).is_ghost() && !t.destination(h).is_ghost())
+            .map(|h| {
+                let class = alpha.classify_edge(h, r, Mode::General);
+                (t.origin(h).index(), t.destination(h).index(), class)
+            })
+            .collect();
+        out.sort_by_key(|&(a, b, _)| (a, b));
+        out
+    };
+    for k in [-1060, -1000, -500, 500, 900, 996, 1000] {
+        let scaled: Vec<Point> = rose.iter().map(|p| p.map(|x| times(x, k))).collect();
+        let t = Triangulation::new(&scaled).unwrap();
+        let alpha = AlphaFiltration::new(&t);
+        let spectrum: Vec<f64> = alpha.spectrum().map(|r| r.radius()).collect();
+        assert_eq!(spectrum.len(), base_spectrum.len(), "2^{k}");
+        for (s, b) in spectrum.iter().zip(&base_spectrum) {
+            let want = times(*b, k);
+            assert!(
+                (s - want).abs() <= 1e-15 * want + 1e-322,
+                "2^{k}: {s:e} for {want:e}"
+            );
+        }
+        let optimal: Vec<Option<usize>> = (1..4)
+            .map(|c| rank(&spectrum, alpha.optimal_radius(c).unwrap().radius()))
+            .collect();
+        assert_eq!(optimal, base_optimal, "2^{k}");
+        // Every critical value, as the filtration reports it and as a radius given in
+        // input units, classifies every edge as at scale 1.
+        for (i, r) in alpha.spectrum().enumerate().step_by(7) {
+            let at_one = base_alpha.spectrum().nth(i).unwrap();
+            assert_eq!(
+                classes(&alpha, r),
+                classes(&base_alpha, at_one),
+                "2^{k} #{i}"
+            );
+            if k > -1000 {
+                let given = Radius::new(times(at_one.radius(), k)).unwrap();
+                assert_eq!(
+                    classes(&alpha, given),
+                    classes(&base_alpha, at_one),
+                    "2^{k} #{i}"
+                );
+            }
+        }
+        let chain: Vec<Point> = line.iter().map(|p| p.map(|x| times(x, k))).collect();
+        let t = Triangulation::new(&chain).unwrap();
+        let alpha = AlphaFiltration::new(&t);
+        let shape = alpha
+            .shape(
+                Radius::new(times(5f64.sqrt(), k)).unwrap(),
+                &AlphaOptions::default().mode(Mode::General),
+            )
+            .unwrap();
+        assert_eq!(
+            indices(&shape.singular_edges),
+            vec![[0, 1], [1, 2]],
+            "2^{k}"
+        );
+    }
+}

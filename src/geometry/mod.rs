@@ -16,6 +16,7 @@ pub mod nesting;
 mod point;
 pub mod polygon;
 mod predicates;
+pub mod scale;
 pub mod simplify;
 pub mod smooth;
 

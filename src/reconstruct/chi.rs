@@ -30,6 +30,7 @@
 
 use super::boundary::IndexPolygon;
 use crate::delaunay::{HalfEdgeId, TriangleId, Triangulation, VertexId};
+use crate::geometry::scale::Scale;
 use crate::geometry::{Point, Polygon, lexicographic, polygon::signed_area};
 use crate::parallel;
 use std::cmp::Ordering;
@@ -426,10 +427,16 @@ impl From<&ChiShape> for geo_types::Polygon<f64> {
 /// # }
 /// ```
 pub fn uniform_grid_edge_length(t: &Triangulation) -> f64 {
+    let scale = Scale::of(t.points());
+    scale.length_from_unit(grid_edge_length(t, &scale.points_to_unit(t.points())))
+}
+
+/// [`uniform_grid_edge_length`] of `points`, the triangulation's points scaled.
+fn grid_edge_length(t: &Triangulation, points: &[Point]) -> f64 {
     if t.is_collinear() {
         return 0.0;
     }
-    let hull: Vec<Point> = t.hull().iter().map(|&v| t.point(v)).collect();
+    let hull: Vec<Point> = t.hull().iter().map(|&v| points[v.index()]).collect();
     (signed_area(&hull).abs() / t.vertex_count() as f64).sqrt()
 }
 
@@ -511,17 +518,25 @@ pub fn chi_shape(t: &Triangulation, options: &ChiOptions) -> Result<ChiShape, Ch
             vertices: t.vertex_count(),
         });
     }
-    let edge_lengths = edge_length_range(t);
-    let [min, max] = edge_lengths;
-    let length = match (options.parameter, options.target_vertices) {
+    // Lengths are compared on the points divided by a power of two, so that their squares
+    // neither overflow nor underflow at any scale (the identity for ordinary data).
+    let scale = Scale::of(t.points());
+    let points = scale.points_to_unit(t.points());
+    let [min, max] = edge_length_range(t, &points);
+    let unit_length = match (options.parameter, options.target_vertices) {
         (Some(Parameter::Ratio(r)), _) => r * (max - min) + min,
-        (Some(Parameter::Length(l)), _) => l,
-        (Some(Parameter::GridFactor(f)), _) => f * uniform_grid_edge_length(t),
+        (Some(Parameter::Length(l)), _) => scale.length_to_unit(l),
+        (Some(Parameter::GridFactor(f)), _) => f * grid_edge_length(t, &points),
         (None, Some(_)) => 0.0,
         (None, None) => min,
     };
+    let length = match options.parameter {
+        Some(Parameter::Length(l)) => l,
+        _ => scale.length_from_unit(unit_length),
+    };
+    let edge_lengths = [min, max].map(|x| scale.length_from_unit(x));
 
-    let mut erosion = Erosion::new(t, length);
+    let mut erosion = Erosion::new(t, &points, unit_length);
     let stop = erosion.outer(options.target_vertices);
     if options.allow_holes {
         erosion.holes(options.hole_seeds);
@@ -555,18 +570,18 @@ fn area(a: Point, b: Point, c: Point) -> f64 {
     (((c[0] - a[0]) * (b[1] - a[1]) - (b[0] - a[0]) * (c[1] - a[1])) / 2.0).abs()
 }
 
-/// `[min, max]` of the lengths of the Delaunay edges, in one pass over the triangles
-/// (every edge is in one). Squared lengths are compared and the square root taken at the
-/// end: a correctly rounded square root is monotone, so the result is the same as taking
-/// the extremes of [`distance`].
-fn edge_length_range(t: &Triangulation) -> [f64; 2] {
+/// `[min, max]` of the lengths of the Delaunay edges (of `points`, the triangulation's
+/// points scaled), in one pass over the triangles (every edge is in one). Squared lengths
+/// are compared and the square root taken at the end: a correctly rounded square root is
+/// monotone, so the result is the same as taking the extremes of [`distance`].
+fn edge_length_range(t: &Triangulation, points: &[Point]) -> [f64; 2] {
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
     let squared = |p: Point, q: Point| {
         let (dx, dy) = (p[0] - q[0], p[1] - q[1]);
         dx * dx + dy * dy
     };
     for tri in t.triangle_ids() {
-        let [a, b, c] = t.corners(tri).map(|v| t.point(v));
+        let [a, b, c] = t.corners(tri).map(|v| points[v.index()]);
         for d in [squared(a, b), squared(b, c), squared(c, a)] {
             lo = lo.min(d);
             hi = hi.max(d);
@@ -604,20 +619,20 @@ impl Queue {
 
     /// Whether `a` leaves the queue before `b`.
     #[inline(always)]
-    fn before(t: &Triangulation, a: &Candidate, b: &Candidate) -> bool {
+    fn before(m: Mesh, a: &Candidate, b: &Candidate) -> bool {
         if a.length != b.length {
             a.length > b.length
         } else {
-            tie(t, a.edge, b.edge) == Ordering::Less
+            tie(m, a.edge, b.edge) == Ordering::Less
         }
     }
 
-    fn push(&mut self, t: &Triangulation, c: Candidate) {
+    fn push(&mut self, m: Mesh, c: Candidate) {
         let mut k = self.heap.len();
         self.heap.push(c);
         while k > 0 {
             let parent = (k - 1) / Self::ARITY;
-            if !Self::before(t, &c, &self.heap[parent]) {
+            if !Self::before(m, &c, &self.heap[parent]) {
                 break;
             }
             self.heap[k] = self.heap[parent];
@@ -626,7 +641,7 @@ impl Queue {
         self.heap[k] = c;
     }
 
-    fn pop(&mut self, t: &Triangulation) -> Option<Candidate> {
+    fn pop(&mut self, m: Mesh) -> Option<Candidate> {
         let last = self.heap.pop()?;
         let Some(&top) = self.heap.first() else {
             return Some(last);
@@ -640,11 +655,11 @@ impl Queue {
             }
             let mut best = first;
             for child in first + 1..(first + Self::ARITY).min(n) {
-                if Self::before(t, &self.heap[child], &self.heap[best]) {
+                if Self::before(m, &self.heap[child], &self.heap[best]) {
                     best = child;
                 }
             }
-            if !Self::before(t, &self.heap[best], &last) {
+            if !Self::before(m, &self.heap[best], &last) {
                 break;
             }
             self.heap[k] = self.heap[best];
@@ -663,12 +678,12 @@ impl Queue {
 /// first, then the one whose sorted endpoints come first in [`lexicographic`] order.
 #[cold]
 #[inline(never)]
-fn tie(t: &Triangulation, a: HalfEdgeId, b: HalfEdgeId) -> Ordering {
+fn tie(Mesh { t, points }: Mesh, a: HalfEdgeId, b: HalfEdgeId) -> Ordering {
     let triangle_area = |h: HalfEdgeId| {
         area(
-            t.point(t.origin(h)),
-            t.point(t.destination(h)),
-            t.point(t.origin(h.prev())),
+            points[t.origin(h).index()],
+            points[t.destination(h).index()],
+            points[t.origin(h.prev()).index()],
         )
     };
     let key = |h: HalfEdgeId| {
@@ -695,6 +710,13 @@ fn compare_by_position(t: &Triangulation, a: &[VertexId], b: &[VertexId]) -> Ord
         .unwrap_or(Ordering::Equal)
 }
 
+/// The triangulation with its points divided by the erosion's power of two.
+#[derive(Clone, Copy)]
+struct Mesh<'a> {
+    t: &'a Triangulation,
+    points: &'a [Point],
+}
+
 /// A hole seed: an interior triangle, its longest edge and area, its corners sorted by
 /// position.
 struct Seed {
@@ -707,10 +729,12 @@ struct Seed {
 /// The erosion state: which triangles remain, which vertices are on a boundary.
 struct Erosion<'a> {
     t: &'a Triangulation,
+    /// The triangulation's points, scaled: all lengths and areas are of these.
+    points: &'a [Point],
     kept: Vec<bool>,
     on_boundary: Vec<bool>,
     removed: usize,
-    /// Edges this long or shorter never go.
+    /// Edges this long or shorter (of the scaled points) never go.
     length: f64,
     /// The hull edges, as half-edges of the real triangles.
     hull_edges: Vec<HalfEdgeId>,
@@ -719,7 +743,7 @@ struct Erosion<'a> {
 }
 
 impl<'a> Erosion<'a> {
-    fn new(t: &'a Triangulation, length: f64) -> Erosion<'a> {
+    fn new(t: &'a Triangulation, points: &'a [Point], length: f64) -> Erosion<'a> {
         let slots = t.half_edge_count() / 3;
         let mut kept = vec![true; slots];
         let mut hull_edges = Vec::with_capacity(t.hull().len());
@@ -742,6 +766,7 @@ impl<'a> Erosion<'a> {
         }
         Erosion {
             t,
+            points,
             kept,
             on_boundary,
             removed: 0,
@@ -767,9 +792,17 @@ impl<'a> Erosion<'a> {
             return;
         }
         let t = self.t;
-        let length = distance(t.point(t.origin(h)), t.point(t.destination(h)));
+        let point = |v: VertexId| self.points[v.index()];
+        let length = distance(point(t.origin(h)), point(t.destination(h)));
         if length > self.length {
-            queue.push(t, Candidate { length, edge: h });
+            queue.push(self.mesh(), Candidate { length, edge: h });
+        }
+    }
+
+    fn mesh(&self) -> Mesh<'a> {
+        Mesh {
+            t: self.t,
+            points: self.points,
         }
     }
 
@@ -790,7 +823,7 @@ impl<'a> Erosion<'a> {
             self.offer(h, &mut queue);
         }
         let mut vertices = self.t.hull().len();
-        while let Some(top) = queue.pop(self.t) {
+        while let Some(top) = queue.pop(self.mesh()) {
             if self.removable(top.edge) {
                 if target.is_some_and(|k| vertices >= k) {
                     return Stop::TargetVertices;
@@ -815,7 +848,7 @@ impl<'a> Erosion<'a> {
             if c.iter().any(|v| self.on_boundary[v.index()]) {
                 return None;
             }
-            let p = c.map(|v| t.point(v));
+            let p = c.map(|v| self.points[v.index()]);
             let longest = (0..3)
                 .map(|k| distance(p[k], p[(k + 1) % 3]))
                 .fold(0.0, f64::max);
@@ -856,7 +889,7 @@ impl<'a> Erosion<'a> {
             for h in tri.half_edges() {
                 self.offer(t.twin(h), &mut queue);
             }
-            while let Some(top) = queue.pop(t) {
+            while let Some(top) = queue.pop(self.mesh()) {
                 if self.removable(top.edge) {
                     self.remove(top.edge, &mut queue);
                 }
@@ -933,13 +966,17 @@ mod tests {
 
     fn boundary_order(t: &Triangulation) -> Vec<[usize; 2]> {
         let mut queue = Queue::new();
+        let m = Mesh {
+            t,
+            points: t.points(),
+        };
         for h in (0..t.half_edge_count()).map(HalfEdgeId::from_index) {
             if !t.is_ghost(h.triangle()) && t.is_ghost(t.twin(h).triangle()) {
                 let length = distance(t.point(t.origin(h)), t.point(t.destination(h)));
-                queue.push(t, Candidate { length, edge: h });
+                queue.push(m, Candidate { length, edge: h });
             }
         }
-        std::iter::from_fn(|| queue.pop(t))
+        std::iter::from_fn(|| queue.pop(m))
             .map(|c| {
                 let (a, b) = (t.origin(c.edge).index(), t.destination(c.edge).index());
                 [a.min(b), a.max(b)]

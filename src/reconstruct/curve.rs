@@ -11,6 +11,7 @@ use super::nn_crust::{NeighbourOptions, nn_crust_with};
 use super::strokes::{StrokeOptions, strokes};
 use crate::delaunay::{Triangulation, VertexId};
 use crate::geometry::Point;
+use crate::geometry::scale::Scale;
 
 /// A curve reconstruction method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -279,14 +280,17 @@ fn zigzag(t: &Triangulation, r: &CurveReconstruction) -> f64 {
     }
 }
 
-/// The bounding box diagonal over the median nearest-neighbour distance.
+/// The bounding box diagonal over the median nearest-neighbour distance (of the points
+/// divided by their [`Scale`], so that subnormal spacings keep their precision).
 fn density(t: &Triangulation) -> f64 {
-    let Some(frame) = crate::geometry::BoundingBox::of(t.points()) else {
+    let scale = Scale::of(t.points());
+    let points = scale.points_to_unit(t.points());
+    let Some(frame) = crate::geometry::BoundingBox::of(&points) else {
         return 0.0;
     };
     let mut spacing = vec![f64::INFINITY; t.points().len()];
     for [a, b] in t.edges() {
-        let (p, q) = (t.point(a), t.point(b));
+        let (p, q) = (points[a.index()], points[b.index()]);
         let d = (p[0] - q[0]).hypot(p[1] - q[1]);
         for v in [a, b] {
             spacing[v.index()] = spacing[v.index()].min(d);

@@ -15,6 +15,7 @@ use super::boundary::Curve;
 use super::crust::CurveReconstruction;
 use super::strokes::{MIN_LOOP, StrokeOptions, strokes};
 use crate::delaunay::{Triangulation, TriangulationError, VertexId};
+use crate::geometry::scale::Scale;
 use crate::geometry::{Point, distance_order, lexicographic};
 use std::collections::HashMap;
 
@@ -106,6 +107,9 @@ pub struct Fit {
 /// # }
 /// ```
 pub fn noise_level(t: &Triangulation) -> f64 {
+    if let Some(unit) = at_unit_scale(t) {
+        return unit.as_ref().map_or(f64::NAN, noise_level);
+    }
     let mut hood = Hood::new(t);
     let (mut moved, mut spacing) = (Vec::new(), Vec::new());
     for i in (0..t.points().len()).filter(|&i| t.is_vertex(i)) {
@@ -177,6 +181,14 @@ struct Local {
 /// # }
 /// ```
 pub fn fit(t: &Triangulation) -> Result<Fit, TriangulationError> {
+    let scale = Scale::of(t.points());
+    if let Some(unit) = at_unit_scale(t) {
+        let mut f = fit(&unit?)?;
+        for (_, p) in &mut f.positions {
+            *p = p.map(|x| scale.length_from_unit(x));
+        }
+        return Ok(f);
+    }
     let n = t.points().len();
     let vertices: Vec<VertexId> = (0..n)
         .filter(|&i| t.is_vertex(i))
@@ -320,6 +332,15 @@ pub fn fit(t: &Triangulation) -> Result<Fit, TriangulationError> {
         outliers,
         noise_level,
     })
+}
+
+/// The triangulation of `t`'s points divided by their [`Scale`], when that is not the
+/// identity: the neighbourhoods' moments are sums of squared offsets, which overflow for
+/// coordinates near 2⁵¹² and underflow near 2⁻⁵¹². The same mesh (the exact predicates do
+/// not see a power of two), with every length divided by it.
+fn at_unit_scale(t: &Triangulation) -> Option<Result<Triangulation, TriangulationError>> {
+    let scale = Scale::of(t.points());
+    (!scale.is_one()).then(|| Triangulation::new(&scale.points_to_unit(t.points())))
 }
 
 /// The Delaunay graph as adjacency lists, each vertex's neighbours sorted by their

@@ -13,6 +13,7 @@
 use super::crust::CurveReconstruction;
 use super::links::{Links, longer, sort_by_length};
 use crate::delaunay::{Triangulation, VertexId};
+use crate::geometry::scale::cosine;
 use crate::geometry::{Angle, Point, angle, distance_order, lexicographic};
 use std::cmp::Ordering;
 
@@ -146,11 +147,10 @@ fn chain_ends(t: &Triangulation, links: &Links) -> Vec<(VertexId, VertexId)> {
 
 /// The cosine of the angle between the continuation of `back → at` and `at → to`.
 fn ahead(back: Point, at: Point, to: Point) -> f64 {
-    let (u, v) = (
+    cosine(
         [at[0] - back[0], at[1] - back[1]],
         [to[0] - at[0], to[1] - at[1]],
-    );
-    (u[0] * v[0] + u[1] * v[1]) / (u[0].hypot(u[1]) * v[0].hypot(v[1]))
+    )
 }
 
 /// Pairs of chain ends that face each other (see [`StrokeOptions::bridge`]).
@@ -204,11 +204,10 @@ pub(crate) fn junctions(t: &Triangulation, links: &Links, gap: f64) -> Vec<[Vert
                 return false;
             };
             let (from, to) = (t.point(q0), t.point(q1));
-            let (u, v) = (
+            let cos = cosine(
                 [at[0] - back[0], at[1] - back[1]],
                 [to[0] - from[0], to[1] - from[1]],
             );
-            let cos = (u[0] * v[0] + u[1] * v[1]) / (u[0].hypot(u[1]) * v[0].hypot(v[1]));
             cos.abs() < 0.8
         };
         let best = t

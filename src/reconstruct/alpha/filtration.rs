@@ -3,6 +3,7 @@
 use super::shape::{self, AlphaOptions, AlphaShape};
 use super::{AlphaError, Classification, Mode, Radius};
 use crate::delaunay::{HalfEdgeId, TriangleId, Triangulation, VertexId};
+use crate::geometry::scale::Scale;
 use crate::geometry::{Angle, Point, angle, orientation_determinant};
 use crate::parallel;
 use std::sync::OnceLock;
@@ -41,6 +42,12 @@ pub enum Critical {
 /// squared radius is never the square of a rounded root: a grid cell enters at exactly
 /// 0.5.
 ///
+/// At any scale: the values are computed from the points divided by the power of two
+/// [`Self::scale`] (the identity for coordinates within 2^±200, so all ordinary data gets
+/// the plain values), so that the squared radii of coordinates near 2⁹⁹⁶ do not overflow,
+/// nor those near 2⁻¹⁰⁰⁰ underflow; a point set scaled by a power of two gives the same
+/// shapes at the radius scaled with it, and the same spectrum up to that factor.
+///
 /// # Example
 /// ```
 /// use outliner::delaunay::Triangulation;
@@ -65,6 +72,9 @@ pub enum Critical {
 #[derive(Debug, Clone)]
 pub struct AlphaFiltration<'t> {
     triangulation: &'t Triangulation,
+    /// What the points are divided by before squaring: every value below is of the scaled
+    /// points.
+    scale: Scale,
     /// Per triangle slot: the squared circumradius; +∞ for ghost triangles.
     triangle: Vec<f64>,
     /// Per half-edge, one bit: whether its edge is Gabriel (it enters at its squared
@@ -80,13 +90,14 @@ impl<'t> AlphaFiltration<'t> {
     /// The filtration of `t`.
     pub fn new(t: &'t Triangulation) -> AlphaFiltration<'t> {
         let half_edges = t.half_edge_count();
+        let scale = Scale::of(t.points());
         let mut triangle = vec![f64::INFINITY; half_edges / 3];
         parallel::fill(&mut triangle, |i| {
             let tri = TriangleId::from_index(i);
             if t.is_ghost(tri) {
                 return f64::INFINITY;
             }
-            let [a, b, c] = t.corners(tri).map(|v| t.point(v));
+            let [a, b, c] = t.corners(tri).map(|v| scale.to_unit(t.point(v)));
             squared_circumradius(a, b, c)
         });
         // First per side: whether the triangle's apex over it is outside the circle on the
@@ -124,13 +135,17 @@ impl<'t> AlphaFiltration<'t> {
         }
         let chain = if t.is_collinear() {
             t.edges()
-                .map(|[a, b]| ([a, b], squared_half_length(t.point(a), t.point(b))))
+                .map(|[a, b]| {
+                    let [p, q] = [a, b].map(|v| scale.to_unit(t.point(v)));
+                    ([a, b], squared_half_length(p, q))
+                })
                 .collect()
         } else {
             Vec::new()
         };
         AlphaFiltration {
             triangulation: t,
+            scale,
             triangle,
             gabriel,
             chain,
@@ -143,11 +158,25 @@ impl<'t> AlphaFiltration<'t> {
         self.triangulation
     }
 
-    /// The squared circumradius of triangle `tri`, the value at which it enters; `None`
-    /// for a ghost triangle.
+    /// The power of two the points are divided by before squared radii are computed: the
+    /// identity unless some coordinate is beyond 2²⁰⁰ (or all are below 2⁻²⁰⁰). The values
+    /// of [`Self::squared_spectrum`] are of the scaled points.
+    pub fn scale(&self) -> Scale {
+        self.scale
+    }
+
+    /// The squared threshold of `radius` in the units of the stored values.
+    #[inline]
+    pub(super) fn threshold(&self, radius: Radius) -> f64 {
+        radius.square_in(self.scale)
+    }
+
+    /// The squared circumradius of triangle `tri`, the value at which it enters, in input
+    /// units (infinite or zero where the doubles cannot hold it: see [`Self::scale`]);
+    /// `None` for a ghost triangle.
     pub fn triangle_value(&self, tri: TriangleId) -> Option<f64> {
         let value = self.triangle[tri.index()];
-        (!self.triangulation.is_ghost(tri)).then_some(value)
+        (!self.triangulation.is_ghost(tri)).then_some(self.scale.square_from_unit(value))
     }
 
     /// Whether the edge of `h` is Gabriel: no input point strictly inside the circle on it
@@ -156,12 +185,13 @@ impl<'t> AlphaFiltration<'t> {
         bit(&self.gabriel, h.index())
     }
 
-    /// The squared half-length of the edge of `h` if it is Gabriel, else +∞ (it enters
-    /// only with a triangle).
+    /// The squared half-length of the edge of `h` (of the scaled points) if it is Gabriel,
+    /// else +∞ (it enters only with a triangle).
     pub(super) fn gabriel_value(&self, h: HalfEdgeId) -> f64 {
         if self.is_gabriel(h) {
             let t = self.triangulation;
-            squared_half_length(t.point(t.origin(h)), t.point(t.destination(h)))
+            let [p, q] = [t.origin(h), t.destination(h)].map(|v| self.scale.to_unit(t.point(v)));
+            squared_half_length(p, q)
         } else {
             f64::INFINITY
         }
@@ -169,23 +199,25 @@ impl<'t> AlphaFiltration<'t> {
 
     /// The squared radius at which the edge of half-edge `h` enters the shape of `mode`:
     /// with its first triangle when regularized; at its squared half-length if it is
-    /// Gabriel, else with its first triangle, in general mode. `None` for an edge to the
-    /// ghost vertex.
+    /// Gabriel, else with its first triangle, in general mode; in input units, as
+    /// [`Self::triangle_value`]. `None` for an edge to the ghost vertex.
     pub fn edge_value(&self, h: HalfEdgeId, mode: Mode) -> Option<f64> {
         let t = self.triangulation;
         if t.origin(h).is_ghost() || t.destination(h).is_ghost() {
             return None;
         }
         let mid = self.mid(h);
-        Some(match mode {
+        let value = match mode {
             Mode::Regularized => mid,
             Mode::General => self.gabriel_value(h).min(mid),
-        })
+        };
+        Some(self.scale.square_from_unit(value))
     }
 
     /// The squared radius at which vertex `v` enters the shape of `mode`: 0 in general
-    /// mode; with its first triangle when regularized. `None` for a duplicate, an unknown
-    /// index, or (regularized) a vertex on no triangle.
+    /// mode; with its first triangle when regularized (in input units, as
+    /// [`Self::triangle_value`]). `None` for a duplicate, an unknown index, or
+    /// (regularized) a vertex on no triangle.
     pub fn vertex_value(&self, v: VertexId, mode: Mode) -> Option<f64> {
         let t = self.triangulation;
         if v.is_ghost() || !t.is_vertex(v.index()) {
@@ -195,7 +227,7 @@ impl<'t> AlphaFiltration<'t> {
             Mode::General => Some(0.0),
             Mode::Regularized => {
                 let (low, _) = self.vertex_range(v);
-                (low < f64::INFINITY).then_some(low)
+                (low < f64::INFINITY).then_some(self.scale.square_from_unit(low))
             }
         }
     }
@@ -237,9 +269,11 @@ impl<'t> AlphaFiltration<'t> {
     /// How triangle `tri` stands at `radius`: [`Classification::Interior`] when in the
     /// complex, else [`Classification::Exterior`].
     pub fn classify_triangle(&self, tri: TriangleId, radius: Radius) -> Classification {
-        match self.triangle_value(tri) {
-            Some(value) if radius.includes(value) => Classification::Interior,
-            _ => Classification::Exterior,
+        let value = self.triangle[tri.index()];
+        if !self.triangulation.is_ghost(tri) && value <= self.threshold(radius) {
+            Classification::Interior
+        } else {
+            Classification::Exterior
         }
     }
 
@@ -278,8 +312,9 @@ impl<'t> AlphaFiltration<'t> {
         if t.origin(h).is_ghost() || t.destination(h).is_ghost() {
             return Classification::Exterior;
         }
-        if !radius.includes(self.mid(h)) {
-            let singular = mode == Mode::General && radius.includes(self.gabriel_value(h));
+        let threshold = self.threshold(radius);
+        if self.mid(h) > threshold {
+            let singular = mode == Mode::General && self.gabriel_value(h) <= threshold;
             return if singular {
                 Classification::Singular
             } else {
@@ -287,7 +322,7 @@ impl<'t> AlphaFiltration<'t> {
             };
         }
         let max = self.max(h);
-        if max == f64::INFINITY || !radius.includes(max) {
+        if max == f64::INFINITY || max > threshold {
             Classification::Regular
         } else {
             Classification::Interior
@@ -304,13 +339,14 @@ impl<'t> AlphaFiltration<'t> {
             return Classification::Exterior;
         }
         let (low, high) = self.vertex_range(v);
-        if !radius.includes(low) {
+        let threshold = self.threshold(radius);
+        if low > threshold {
             return match mode {
                 Mode::General => Classification::Singular,
                 Mode::Regularized => Classification::Exterior,
             };
         }
-        if high == f64::INFINITY || !radius.includes(high) {
+        if high == f64::INFINITY || high > threshold {
             Classification::Regular
         } else {
             Classification::Interior
@@ -319,7 +355,10 @@ impl<'t> AlphaFiltration<'t> {
 
     /// The sorted, distinct squared critical radii: the triangles' squared circumradii and
     /// the Gabriel edges' squared half-lengths (CGAL's alpha spectrum, whose values are
-    /// squared radii). Between two consecutive values every shape is the same.
+    /// squared radii). Between two consecutive values every shape is the same. They are of
+    /// the points divided by [`Self::scale`], which is the identity (input units) unless
+    /// the coordinates reach beyond 2^±200, where the squares in input units may not be
+    /// doubles; [`Self::spectrum`] gives the radii in input units at any scale.
     pub fn squared_spectrum(&self) -> &[f64] {
         self.spectrum.get_or_init(|| {
             let t = self.triangulation;
@@ -348,9 +387,12 @@ impl<'t> AlphaFiltration<'t> {
 
     /// The critical radii in increasing order ([`Self::squared_spectrum`] as radii).
     pub fn spectrum(&self) -> impl ExactSizeIterator<Item = Radius> + '_ {
-        self.squared_spectrum()
-            .iter()
-            .map(|&s| Radius::from_squared(s).unwrap_or(Radius::INFINITE))
+        self.squared_spectrum().iter().map(|&s| self.radius_of(s))
+    }
+
+    /// The radius at which the simplices of (scaled) value `value` enter.
+    fn radius_of(&self, value: f64) -> Radius {
+        Radius::of_scaled_square(value, self.scale)
     }
 
     /// The first critical radius above `radius` (the next change of the shape), or `None`
@@ -361,10 +403,9 @@ impl<'t> AlphaFiltration<'t> {
     /// what CGAL reports; [`Self::optimal_radius`] is the smallest.
     pub fn next_critical(&self, radius: Radius) -> Option<Radius> {
         let spectrum = self.squared_spectrum();
-        let k = spectrum.partition_point(|&s| radius.includes(s));
-        spectrum
-            .get(k)
-            .map(|&s| Radius::from_squared(s).unwrap_or(Radius::INFINITE))
+        let threshold = self.threshold(radius);
+        let k = spectrum.partition_point(|&s| s <= threshold);
+        spectrum.get(k).map(|&s| self.radius_of(s))
     }
 
     /// The smallest radius whose regularized shape has at most `components` regions and
@@ -392,7 +433,7 @@ impl<'t> AlphaFiltration<'t> {
         }
         let all_points = self.all_points()?;
         let value = self.first_with_regions(all_points, components);
-        Radius::from_squared(value)
+        Ok(self.radius_of(value))
     }
 
     /// One of MATLAB's critical radii.
@@ -401,7 +442,7 @@ impl<'t> AlphaFiltration<'t> {
     /// [`AlphaError::NoTriangles`] when the input has no triangle.
     pub fn critical_radius(&self, which: Critical) -> Result<Radius, AlphaError> {
         match which {
-            Critical::AllPoints => Radius::from_squared(self.all_points()?),
+            Critical::AllPoints => Ok(self.radius_of(self.all_points()?)),
             Critical::OneRegion => self.optimal_radius(1),
         }
     }

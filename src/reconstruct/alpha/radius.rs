@@ -1,6 +1,7 @@
 //! The α parameter: a disk radius, with constructors for the peers' conventions.
 
 use super::AlphaError;
+use crate::geometry::scale::Scale;
 
 /// The α parameter: the radius of the carving disk, in input units (Edelsbrunner's α,
 /// MATLAB's `Alpha`).
@@ -39,7 +40,11 @@ use super::AlphaError;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Radius {
     radius: f64,
+    /// The largest squared critical radius included, as `squared · 4^exponent`: a radius far
+    /// from one keeps its square as the square of `radius / 2^exponent`, which the doubles
+    /// hold at any scale (the square of 2⁹⁹⁶ would be infinite).
     squared: f64,
+    exponent: i32,
 }
 
 impl Radius {
@@ -47,12 +52,14 @@ impl Radius {
     pub const ZERO: Radius = Radius {
         radius: 0.0,
         squared: 0.0,
+        exponent: 0,
     };
 
     /// The infinite radius: every simplex, so the shape is the convex hull.
     pub const INFINITE: Radius = Radius {
         radius: f64::INFINITY,
         squared: f64::INFINITY,
+        exponent: 0,
     };
 
     /// The radius `r` (in input units; `f64::INFINITY` allowed).
@@ -61,9 +68,11 @@ impl Radius {
     /// [`AlphaError::Parameter`] for a negative or NaN `r`.
     pub fn new(r: f64) -> Result<Radius, AlphaError> {
         check("radius", r)?;
+        let scale = Scale::of_magnitude(r);
         Ok(Radius {
             radius: r,
-            squared: largest_square_at_most(r),
+            squared: largest_square_at_most(scale.length_to_unit(r)),
+            exponent: scale.exponent(),
         })
     }
 
@@ -76,7 +85,18 @@ impl Radius {
         Ok(Radius {
             radius: alpha.sqrt(),
             squared: alpha,
+            exponent: 0,
         })
+    }
+
+    /// The radius whose square is `squared · 4^exponent`: a critical value of a filtration
+    /// whose points were divided by `2^exponent` (see [`Scale`]).
+    pub(super) fn of_scaled_square(squared: f64, scale: Scale) -> Radius {
+        Radius {
+            radius: scale.length_from_unit(squared.sqrt()),
+            squared,
+            exponent: scale.exponent(),
+        }
     }
 
     /// The radius `1 / inverse` (Python `alphashape`'s and libpysal's alpha); an inverse of
@@ -100,8 +120,20 @@ impl Radius {
     /// The largest squared critical radius included: what the filtration's squared values
     /// are compared with (`value <= squared()`). For [`Radius::new`]`(r)` it is the largest
     /// value whose rounded square root is at most `r`, which can exceed `r * r` by an ulp.
+    /// Infinite (or zero) when the square is beyond the doubles (a radius above 2⁵¹² or
+    /// below 2⁻⁵³⁷), although the radius itself still decides exactly.
     pub fn squared(self) -> f64 {
-        self.squared
+        self.square_in(Scale::ONE)
+    }
+
+    /// The squared threshold for points divided by `2^scale.exponent()`.
+    #[inline]
+    pub(super) fn square_in(self, scale: Scale) -> f64 {
+        if self.exponent == scale.exponent() {
+            return self.squared;
+        }
+        let shift = Scale::from_exponent(self.exponent - scale.exponent());
+        shift.square_from_unit(self.squared)
     }
 
     /// The inverse radius `1 / r` (Python `alphashape`'s alpha; 0 for the infinite
@@ -113,7 +145,7 @@ impl Radius {
     /// Whether a simplex with squared critical radius `value` is included.
     #[inline]
     pub fn includes(self, value: f64) -> bool {
-        value <= self.squared
+        value <= self.squared()
     }
 }
 

@@ -110,11 +110,12 @@ pub(super) fn build<'t>(
     }
     let t = filtration.triangulation();
     let values = filtration.triangle_values();
+    let threshold = filtration.threshold(radius);
     let mut member: Vec<bool> = values
         .iter()
         .enumerate()
         .map(|(i, &v)| {
-            radius.includes(v) && (v < f64::INFINITY || !t.is_ghost(TriangleId::from_index(i)))
+            v <= threshold && (v < f64::INFINITY || !t.is_ghost(TriangleId::from_index(i)))
         })
         .collect();
     if options.hole_threshold > 0.0 {
@@ -160,7 +161,7 @@ pub(super) fn build<'t>(
 impl<'t> AlphaShape<'t> {
     fn add_general_parts(&mut self, filtration: &AlphaFiltration<'t>) {
         let t = self.triangulation;
-        let radius = self.radius;
+        let threshold = filtration.threshold(self.radius);
         let n = t.points().len();
         // On a complex edge or a triangle of the shape: not isolated.
         let mut touched = vec![false; n];
@@ -168,7 +169,7 @@ impl<'t> AlphaShape<'t> {
         let mut singular = Vec::new();
         if t.is_collinear() {
             for &([a, b], value) in filtration.chain() {
-                if radius.includes(value) {
+                if value <= threshold {
                     singular.push([a.min(b), a.max(b)]);
                     for v in [a, b] {
                         touched[v.index()] = true;
@@ -186,8 +187,7 @@ impl<'t> AlphaShape<'t> {
                 let g = t.twin(h);
                 let (here, there) = (h.triangle().index(), g.triangle().index());
                 let mid = values[here].min(values[there]);
-                let in_complex =
-                    radius.includes(mid) || radius.includes(filtration.gabriel_value(h));
+                let in_complex = mid <= threshold || filtration.gabriel_value(h) <= threshold;
                 let on_shape = self.member[here] || self.member[there];
                 if in_complex || on_shape {
                     touched[a.index()] = true;
@@ -196,7 +196,7 @@ impl<'t> AlphaShape<'t> {
                 if on_shape {
                     present[a.index()] = true;
                     present[b.index()] = true;
-                } else if a < b && in_complex && !radius.includes(mid) {
+                } else if a < b && in_complex && mid > threshold {
                     singular.push([a, b]);
                     present[a.index()] = true;
                     present[b.index()] = true;
