@@ -7,7 +7,7 @@
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const BIN: &str = env!("CARGO_BIN_EXE_outliner");
 
@@ -61,11 +61,44 @@ fn temporary_size(dir: &Path, output: &str) -> Option<u64> {
     })
 }
 
+/// Sends `signal` (`STOP`, `CONT`) to process `pid`.
+fn signal(name: &str, pid: u32) {
+    // Fails only once the process has ended, which the caller sees by itself.
+    let _ = Command::new("kill")
+        .args([format!("-{name}"), pid.to_string()])
+        .stderr(Stdio::null())
+        .status();
+}
+
+/// Stops process `pid` and waits until it is stopped: `false` when it has ended instead.
+fn stop(pid: u32) -> bool {
+    signal("STOP", pid);
+    loop {
+        let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else {
+            return false;
+        };
+        // The state is the field after the command's name (in parentheses).
+        match stat
+            .rsplit_once(')')
+            .and_then(|(_, rest)| rest.split_whitespace().next())
+        {
+            Some("T" | "t") => return true,
+            Some("Z" | "X") | None => return false,
+            _ => std::thread::yield_now(),
+        }
+    }
+}
+
 /// Killed with SIGKILL at several moments of writing a JSON output of several megabytes
-/// (its start, middle and end): each time the
-/// previous file is still there, byte for byte, and no file at the output's path is partial.
+/// (its start, middle and last eighth), each caught in the act: the run is stopped (SIGSTOP) every
+/// few hundred microseconds and looked at while it stands still, and killed the first time
+/// its temporary file holds that much, so the kill lands while the output is being written
+/// (not after it was renamed into place). Each time the previous file is still there, byte
+/// for byte, and no file at the output's path is partial. Every moment must be caught (a
+/// run may slip past one between two stops: up to eight runs each).
 /// The killed process cannot remove its temporary file (a hidden `.out.json.PID-N.tmp`
 /// beside the output); it is never at the output's path, and a later run does not read it.
+#[cfg(target_os = "linux")]
 #[test]
 fn a_kill_while_writing_leaves_the_previous_file() {
     let dir = scratch("kill");
@@ -77,40 +110,41 @@ fn a_kill_while_writing_leaves_the_previous_file() {
     assert!(size > 4 << 20, "a big output: {size} bytes");
     let previous = b"{\"previous\": true}\n";
     std::fs::write(dir.join("out.json"), previous).unwrap();
-    let mut killed_while_writing = 0;
-    for wait_bytes in [1, size / 2, size - (256 << 10)] {
-        let mut child = spawn(&dir, "p.txt", "out.json");
-        let start = Instant::now();
-        // Until the temporary file holds `wait_bytes` (the run is writing), then kill.
-        let killed = loop {
-            if temporary_size(&dir, "out.json").is_some_and(|s| s >= wait_bytes) {
-                child.kill().unwrap();
-                break true;
+    for wait_bytes in [1, size / 2, size - size / 8] {
+        let caught = (0..8).any(|_| {
+            let mut child = spawn(&dir, "p.txt", "out.json");
+            let pid = child.id();
+            let killed = loop {
+                if !stop(pid) {
+                    break false;
+                }
+                if temporary_size(&dir, "out.json").is_some_and(|s| s >= wait_bytes) {
+                    child.kill().unwrap();
+                    break true;
+                }
+                signal("CONT", pid);
+                std::thread::sleep(Duration::from_micros(300));
+            };
+            let _ = child.wait();
+            let left = std::fs::read(dir.join("out.json")).unwrap();
+            if killed {
+                assert_eq!(
+                    left, previous,
+                    "killed at {wait_bytes} of {size} bytes written: the previous output is gone"
+                );
+            } else {
+                // It finished between two stops: then the output is the whole new one.
+                let json: Value = serde_json::from_slice(&left).expect("finished: whole JSON");
+                assert_eq!(json["input"]["points"], 200_000);
+                std::fs::write(dir.join("out.json"), previous).unwrap();
             }
-            if child.try_wait().unwrap().is_some() || start.elapsed() > Duration::from_secs(120) {
-                let _ = child.kill();
-                break false;
-            }
-            std::thread::sleep(Duration::from_millis(1));
-        };
-        let _ = child.wait();
-        let left = std::fs::read(dir.join("out.json")).unwrap();
-        if killed {
-            killed_while_writing += 1;
-            assert_eq!(
-                left, previous,
-                "killed at {wait_bytes} of {size} bytes written: the previous output is gone"
-            );
-        } else {
-            // It finished first: then the output is the whole new one.
-            let json: Value = serde_json::from_slice(&left).expect("finished: whole JSON");
-            assert_eq!(json["input"]["points"], 200_000);
-            std::fs::write(dir.join("out.json"), previous).unwrap();
-        }
+            killed
+        });
+        assert!(
+            caught,
+            "no run was caught writing its {wait_bytes}th byte of {size}"
+        );
     }
-    // Each moment races the writer (it may finish first); every run caught writing must
-    // have left the previous file, as checked above.
-    eprintln!("caught {killed_while_writing} of 3 runs while they wrote");
     // No previous file: a kill leaves none at the path.
     std::fs::remove_file(dir.join("out.json")).unwrap();
     let mut child = spawn(&dir, "p.txt", "out.json");

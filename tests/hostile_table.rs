@@ -34,12 +34,16 @@ enum Expect {
     /// `Points(n)`, or a clear error holding the piece (a result doubles cannot hold).
     PointsOr(usize, &'static str),
     Check(CheckFn),
+    /// Whatever the input holds, a sound outcome: an `Error` naming the file, or exit 0 with
+    /// at least one point read and every point accounted for (`Points` of what it read),
+    /// and nothing in the folder but the outputs asked for.
+    Sound(&'static str),
 }
 
 enum File {
     Bytes(Vec<u8>),
-    Link(&'static str),
-    HardLink(&'static str),
+    Link(String),
+    HardLink(String),
     Dir,
 }
 
@@ -108,6 +112,7 @@ fn snapshot(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 fn run_table(table: &str, cases: Vec<Case>) {
     let mut failures = Vec::new();
     let count = cases.len();
+    eprintln!("{table}: {count} cases");
     for (k, case) in cases.into_iter().enumerate() {
         let dir = run::scratch(&format!("{table}-{k}"));
         for (name, file) in &case.files {
@@ -126,7 +131,10 @@ fn run_table(table: &str, cases: Vec<Case>) {
             .iter()
             .map(|a| a.replace("{dir}", &shown))
             .collect();
-        if matches!(case.expect, Expect::Points(_) | Expect::PointsOr(..)) {
+        if matches!(
+            case.expect,
+            Expect::Points(_) | Expect::PointsOr(..) | Expect::Sound(_)
+        ) {
             args.push("--json".into());
         }
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -134,20 +142,34 @@ fn run_table(table: &str, cases: Vec<Case>) {
         let feed = case.stdin.as_deref().map_or(Feed::Nothing, Feed::Bytes);
         let out = run::run(&dir, &args, feed);
         let err = String::from_utf8_lossy(&out.stderr).into_owned();
+        let clear_error = |pieces: &[String]| {
+            if !(err.starts_with("outliner: error: ") || err.starts_with("error: ")) {
+                Err(format!("not one clear error: {err}"))
+            } else if let Some(missing) = pieces.iter().find(|p| !err.contains(p.as_str())) {
+                Err(format!("{missing:?} not in {err}"))
+            } else if snapshot(&dir) != before {
+                Err(format!("the folder changed: {:?}", snapshot(&dir).keys()))
+            } else {
+                Ok(())
+            }
+        };
         let verdict = match &case.expect {
-            Expect::Error(pieces) => {
-                if out.status.success() {
-                    Err(format!("succeeded: {err}"))
-                } else if !(err.starts_with("outliner: error: ") || err.starts_with("error: ")) {
-                    Err(format!("not one clear error: {err}"))
-                } else if let Some(missing) = pieces.iter().find(|p| !err.contains(p.as_str())) {
-                    Err(format!("{missing:?} not in {err}"))
-                } else if snapshot(&dir) != before {
-                    Err(format!("the folder changed: {:?}", snapshot(&dir).keys()))
-                } else {
-                    Ok(())
+            Expect::Sound(_) if out.status.success() => {
+                let read = serde_json::from_slice::<Value>(&out.stdout)
+                    .ok()
+                    .and_then(|json| json["input"]["points"].as_u64());
+                match read {
+                    Some(0) | None => Err(format!("exit 0 with {read:?} points read")),
+                    Some(n) => accounted(&out.stdout, n as usize).and_then(|()| {
+                        (snapshot(&dir) == before)
+                            .then_some(())
+                            .ok_or(format!("the folder changed: {:?}", snapshot(&dir).keys()))
+                    }),
                 }
             }
+            Expect::Sound(file) => clear_error(&[file.to_string()]),
+            Expect::Error(_) if out.status.success() => Err(format!("succeeded: {err}")),
+            Expect::Error(pieces) => clear_error(pieces),
             Expect::Points(n) | Expect::PointsOr(n, _) if out.status.success() => {
                 accounted(&out.stdout, *n)
             }
@@ -990,7 +1012,7 @@ fn outputs_are_all_or_nothing_and_never_the_input() {
                 &["hull", "p.geojson", "-o", "l.geojson"],
                 error(&["input"]),
             )
-            .entry("l.geojson", File::Link("p.geojson")),
+            .entry("l.geojson", File::Link("p.geojson".into())),
         ),
         with(
             case(
@@ -998,7 +1020,7 @@ fn outputs_are_all_or_nothing_and_never_the_input() {
                 &["hull", "p.geojson", "-o", "h.geojson"],
                 error(&["input"]),
             )
-            .entry("h.geojson", File::HardLink("p.geojson")),
+            .entry("h.geojson", File::HardLink("p.geojson".into())),
         ),
         with(
             case(
@@ -1006,7 +1028,7 @@ fn outputs_are_all_or_nothing_and_never_the_input() {
                 &["hull", "l.geojson", "-o", "p.geojson"],
                 error(&["input"]),
             )
-            .entry("l.geojson", File::Link("p.geojson")),
+            .entry("l.geojson", File::Link("p.geojson".into())),
         ),
         with(case(
             "second output is the input",
@@ -1334,7 +1356,7 @@ fn readers_never_leave_the_inputs_folder() {
             case(uri, &["hull", "model/m.gltf"], error(&["m.gltf: "]))
                 .file("secret.bin", triangle.clone())
                 .file("model/m.gltf", gltf_reading(uri, 36))
-                .entry("model/outside", File::Link(".."))
+                .entry("model/outside", File::Link("..".into()))
         })
         .collect();
     cases.push(
@@ -1344,7 +1366,7 @@ fn readers_never_leave_the_inputs_folder() {
             error(&["p.dbf: not a regular file"]),
         )
         .file("p.shp", shapefile_of_points())
-        .entry("p.dbf", File::Link("/dev/zero")),
+        .entry("p.dbf", File::Link("/dev/zero".into())),
     );
     cases.push(
         case(
@@ -1433,4 +1455,776 @@ fn counts_must_be_backed_by_bytes() {
         .stdin(SQUARE),
     ];
     run_table("counts", cases);
+}
+
+// ---------------------------------------------------------------------------------------
+// Generated cases: every reader × every kind of damage, every command × every small or
+// degenerate point set, every output format × every way an output can go wrong, and the
+// headers of the binary formats with counts and offsets that lie.
+
+/// The fuzzing corpus file `path`.
+fn corpus(path: &str) -> Vec<u8> {
+    std::fs::read(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fuzz/corpus")
+            .join(path),
+    )
+    .unwrap()
+}
+
+/// A `width × height` image, foreground (white) where `ink` says, as PNG or JPEG bytes.
+fn image_bytes(
+    width: u32,
+    height: u32,
+    ink: impl Fn(u32, u32) -> bool,
+    format: image::ImageFormat,
+) -> Vec<u8> {
+    let img = image::GrayImage::from_fn(width, height, |x, y| {
+        image::Luma([if ink(x, y) { 255 } else { 0 }])
+    });
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut bytes, format).unwrap();
+    bytes.into_inner()
+}
+
+/// One valid input of every reader, by file name.
+fn valid_inputs() -> Vec<(&'static str, Vec<u8>)> {
+    let disk = |x: u32, y: u32| (x as i32 - 8).pow(2) + (y as i32 - 8).pow(2) < 30;
+    let las = outliner::io::las_read::write(
+        &[
+            ([0.0, 0.0], 2),
+            ([1.0, 0.0], 2),
+            ([0.0, 1.0], 2),
+            ([1.0, 1.0], 6),
+        ],
+        None,
+    )
+    .unwrap();
+    vec![
+        (
+            "p.txt",
+            b"0 0\n1 0\n1 1\n0 1\n0.5 0.25\n0.25 0.75\n".to_vec(),
+        ),
+        ("p.csv", b"x,y\n0,0\n1,0\n1,1\n0,1\n0.5,0.25\n".to_vec()),
+        ("p.geojson", corpus("geojson/features.geojson")),
+        ("p.wkt", corpus("wkt/points.wkt")),
+        ("p.obj", corpus("obj/box.obj")),
+        ("p.gltf", corpus("gltf/sparse.gltf")),
+        ("p.glb", corpus("gltf/tower.glb")),
+        ("p.png", image_bytes(16, 16, disk, image::ImageFormat::Png)),
+        ("p.jpg", image_bytes(16, 16, disk, image::ImageFormat::Jpeg)),
+        ("p.las", las),
+        ("p.shp", shapefile_of_points()),
+    ]
+}
+
+/// A way of damaging a file's bytes.
+type Damage = Box<dyn Fn(&[u8]) -> Vec<u8>>;
+
+/// Damage done to any file: emptied, cut at eight places, bytes overwritten, garbage
+/// appended, doubled, a byte-order mark in front, a 2 MiB line in the middle.
+fn damages() -> Vec<(String, Damage)> {
+    let mut out: Vec<(String, Damage)> = vec![
+        ("empty".into(), Box::new(|_| Vec::new())),
+        (
+            "cut one byte".into(),
+            Box::new(|b| b[..b.len() - 1].to_vec()),
+        ),
+        (
+            "garbage after".into(),
+            Box::new(|b| [b, b"\x00\xff garbage 1 2\n"].concat()),
+        ),
+        ("twice".into(), Box::new(|b| [b, b].concat())),
+        (
+            "byte-order mark".into(),
+            Box::new(|b| [b"\xef\xbb\xbf", b].concat()),
+        ),
+        (
+            "2 MiB line".into(),
+            Box::new(|b| {
+                let at = b.len() / 2;
+                [&b[..at], &vec![b'7'; 2 << 20], &b[at..]].concat()
+            }),
+        ),
+    ];
+    for k in 1..8 {
+        out.push((
+            format!("cut at {k}/8"),
+            Box::new(move |b| b[..b.len() * k / 8].to_vec()),
+        ));
+    }
+    for (name, byte) in [("0xff", 0xffu8), ("NUL", 0), ("BEL", 7), ("digit", b'9')] {
+        for k in [0, 1, 2, 3] {
+            out.push((
+                format!("{name} at {k}/4"),
+                Box::new(move |b| {
+                    let mut b = b.to_vec();
+                    let at = (b.len() * k / 4).min(b.len() - 1);
+                    b[at] = byte;
+                    b
+                }),
+            ));
+        }
+    }
+    out
+}
+
+/// Every reader's valid input under every damage: never a panic, a hang or an
+/// allocation beyond the limit; an error naming the file, or points read and accounted.
+#[test]
+fn every_reader_survives_every_damage() {
+    let mut cases = Vec::new();
+    for (file, bytes) in valid_inputs() {
+        cases.push(case(file, &["delaunay", file], Expect::Sound(file)).file(file, bytes.clone()));
+        for (damage, apply) in damages() {
+            let name = format!("{file} {damage}");
+            let damaged = apply(&bytes);
+            let expect = if damaged.is_empty() {
+                error(&[file, "empty"])
+            } else {
+                Expect::Sound(file)
+            };
+            cases.push(case(&name, &["delaunay", file], expect).file(file, damaged.clone()));
+            // The same bytes on standard input (read as text unless the bytes say more).
+            if file == "p.txt" || file == "p.geojson" {
+                cases
+                    .push(case(&name, &["delaunay", "-"], Expect::Sound("<stdin>")).stdin(damaged));
+            }
+        }
+    }
+    run_table("damage", cases);
+}
+
+/// The text formats' line endings and separators, and every value a coordinate can take:
+/// CRLF, blank lines, tabs and semicolons read the same points (a lone CR, old Mac OS's line
+/// end, is not one: a clear error naming the line); NaN, infinities, numbers beyond a
+/// double and hexadecimal are errors naming the file (and the line, for text and OBJ),
+/// subnormals and negative zero are points.
+#[test]
+fn text_formats_take_every_line_ending_and_refuse_every_non_number() {
+    let text = "0 0\n1 0\n1 1\n0 1\n0.5 0.25\n";
+    let csv = "x,y\n0,0\n1,0\n1,1\n0,1\n0.5,0.25\n";
+    let geojson = |v: &str| {
+        format!(
+            r#"{{"type": "MultiPoint", "coordinates": [[0, 0], [{v}, 0], [1, 1], [0, 1], [0.5, 0.25]]}}"#
+        )
+    };
+    let wkt = |v: &str| format!("MULTIPOINT ((0 0), ({v} 0), (1 1), (0 1), (0.5 0.25))");
+    let obj = |v: &str| format!("v 0 0 0\nv {v} 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.25 0\n");
+    let mut cases = Vec::new();
+    for (ending, with) in [
+        ("CRLF", "\r\n"),
+        ("LF LF", "\n\n"),
+        ("CRLF CRLF", "\r\n\r\n"),
+    ] {
+        cases.push(
+            case(ending, &["delaunay", "p.txt"], Expect::Points(5))
+                .file("p.txt", text.replace('\n', with)),
+        );
+        cases.push(
+            case(ending, &["delaunay", "p.csv"], Expect::Points(5))
+                .file("p.csv", csv.replace('\n', with)),
+        );
+        cases.push(
+            case(ending, &["delaunay", "p.obj"], Expect::Points(5))
+                .file("p.obj", obj("1").replace('\n', with)),
+        );
+    }
+    for (file, lines) in [("p.txt", text), ("p.csv", csv)] {
+        cases.push(
+            case("CR", &["delaunay", file], error(&[&format!("{file}:1:")]))
+                .file(file, lines.replace('\n', "\r")),
+        );
+    }
+    for (name, separator) in [
+        ("tabs", "\t"),
+        ("semicolons", ";"),
+        ("spaces", "   "),
+        ("comma space", ", "),
+    ] {
+        cases.push(
+            case(name, &["delaunay", "p.txt"], Expect::Points(5))
+                .file("p.txt", text.replace(' ', separator)),
+        );
+    }
+    let bad = [
+        "NaN", "nan", "-NaN", "inf", "-inf", "Infinity", "1e309", "-1e309", "1e99999", "0x10",
+        "--1", "1e", ".", "+-1",
+    ];
+    for v in bad {
+        let line = format!("0 0\n{v} 0\n1 1\n0 1\n");
+        cases.push(case(v, &["delaunay", "p.txt"], error(&["p.txt:2:"])).file("p.txt", line));
+        cases.push(
+            case(v, &["delaunay", "p.csv"], error(&["p.csv:3:"]))
+                .file("p.csv", format!("x,y\n0,0\n{v},0\n1,1\n0,1\n")),
+        );
+        cases.push(
+            case(v, &["delaunay", "p.geojson"], error(&["p.geojson"]))
+                .file("p.geojson", geojson(v)),
+        );
+        cases.push(case(v, &["delaunay", "p.wkt"], error(&["p.wkt"])).file("p.wkt", wkt(v)));
+        cases.push(
+            case(v, &["delaunay", "p.obj"], error(&["p.obj: OBJ line 2"])).file("p.obj", obj(v)),
+        );
+    }
+    for v in [
+        "5e-324",
+        "-0",
+        "-0.0",
+        "2.2250738585072014e-308",
+        "1.7976931348623157e308",
+        "1e-300",
+        "0.1e1",
+    ] {
+        let line = format!("0 0\n{v} 0\n1 1\n0 1\n");
+        cases.push(case(v, &["delaunay", "p.txt"], Expect::Points(4)).file("p.txt", line));
+        cases.push(
+            case(v, &["delaunay", "p.geojson"], Expect::Points(5)).file("p.geojson", geojson(v)),
+        );
+        cases.push(case(v, &["delaunay", "p.wkt"], Expect::Points(5)).file("p.wkt", wkt(v)));
+        cases.push(case(v, &["delaunay", "p.obj"], Expect::Points(5)).file("p.obj", obj(v)));
+    }
+    run_table("values", cases);
+}
+
+/// The 36 bytes of [`gltf_reading`]'s triangle: `f32` positions (0,0,0), (1,0,0), (0,1,0).
+fn triangle_buffer() -> Vec<u8> {
+    [0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]
+        .iter()
+        .flat_map(|x| x.to_le_bytes())
+        .collect()
+}
+
+/// GeoJSON and glTF with every JSON type where another is due, and nesting too deep.
+#[test]
+fn json_inputs_of_the_wrong_types_are_clear_errors() {
+    let wrong = [
+        "null",
+        "true",
+        "\"0 0\"",
+        "{}",
+        "1",
+        "[]",
+        "[[]]",
+        "[[[[[[0]]]]]]",
+        "[1e999]",
+        "-1",
+        "1e20",
+        "\"3\"",
+    ];
+    let mut cases = Vec::new();
+    for w in wrong {
+        for template in [
+            r#"{"type": "MultiPoint", "coordinates": W}"#,
+            r#"{"type": "MultiPoint", "coordinates": [[0, 0], W, [1, 1]]}"#,
+            r#"{"type": W, "coordinates": [[0, 0], [1, 0], [1, 1]]}"#,
+            r#"{"type": "FeatureCollection", "features": W}"#,
+            r#"{"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {}, "geometry": W}]}"#,
+            r#"{"type": "GeometryCollection", "geometries": W}"#,
+        ] {
+            let text = template.replace('W', w);
+            cases.push(
+                case(
+                    &text,
+                    &["delaunay", "p.geojson"],
+                    Expect::Sound("p.geojson"),
+                )
+                .file("p.geojson", text),
+            );
+        }
+        // glTF: every field of the one-triangle document given the wrong value.
+        for (path, key) in [
+            ("accessors", "count"),
+            ("accessors", "componentType"),
+            ("accessors", "type"),
+            ("accessors", "bufferView"),
+            ("accessors", "byteOffset"),
+            ("bufferViews", "byteLength"),
+            ("bufferViews", "byteOffset"),
+            ("bufferViews", "buffer"),
+            ("bufferViews", "byteStride"),
+            ("buffers", "byteLength"),
+            ("buffers", "uri"),
+            ("nodes", "mesh"),
+            ("nodes", "children"),
+            ("scenes", "nodes"),
+        ] {
+            let mut doc: Value = serde_json::from_str(&gltf_reading("b.bin", 36)).unwrap();
+            doc[path][0][key] = serde_json::from_str(w).unwrap_or(Value::Null);
+            cases.push(
+                case(
+                    &format!("gltf {path}.{key} = {w}"),
+                    &["delaunay", "m.gltf"],
+                    Expect::Sound("m.gltf"),
+                )
+                .file("m.gltf", doc.to_string())
+                .file("b.bin", triangle_buffer()),
+            );
+        }
+    }
+    for depth in [64, 1000, 100_000] {
+        let nested = format!("{}0{}", "[".repeat(depth), "]".repeat(depth));
+        let gltf = gltf_reading("b.bin", 36).replacen(
+            "\"asset\"",
+            &format!("\"extras\": {nested}, \"asset\""),
+            1,
+        );
+        cases.push(
+            case(
+                &format!("gltf depth {depth}"),
+                &["delaunay", "m.gltf"],
+                Expect::Sound("m.gltf"),
+            )
+            .file("m.gltf", gltf),
+        );
+        let geojson = format!(
+            r#"{{"type": "Feature", "properties": {nested}, "geometry": {{"type": "Point", "coordinates": [0, 0]}}}}"#
+        );
+        cases.push(
+            case(
+                &format!("geojson depth {depth}"),
+                &["delaunay", "p.geojson"],
+                Expect::Sound("p.geojson"),
+            )
+            .file("p.geojson", geojson),
+        );
+    }
+    run_table("json-types", cases);
+}
+
+/// Every command on every small or degenerate point set: none, one, two, three points,
+/// collinear ones, duplicates, all equal, a cocircular grid, a sliver, extreme ranges.
+/// Each gives its result with every point accounted for, or one clear error; an empty
+/// input is an error unless `--allow-empty` asks for it.
+#[test]
+fn every_command_takes_every_small_or_degenerate_set() {
+    let m = f64::MAX;
+    let sets: Vec<(&str, Vec<[f64; 2]>)> = vec![
+        ("one", vec![[1.0, 2.0]]),
+        ("two", vec![[0.0, 0.0], [1.0, 1.0]]),
+        ("three", vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]),
+        ("three collinear", vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]),
+        (
+            "ten collinear",
+            (0..10).map(|i| [i as f64, -2.0 * i as f64]).collect(),
+        ),
+        ("duplicates", [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]].repeat(4)),
+        ("all equal", vec![[3.0, 4.0]; 7]),
+        ("two distinct", [[0.0, 0.0], [5.0, 5.0]].repeat(3)),
+        (
+            "grid",
+            (0..16).map(|i| [(i % 4) as f64, (i / 4) as f64]).collect(),
+        ),
+        (
+            "sliver",
+            vec![[0.0, 0.0], [1e6, 0.0], [5e5, 1e-9], [2e5, -1e-9]],
+        ),
+        (
+            "negative zero",
+            vec![[0.0, 0.0], [-0.0, 1.0], [1.0, -0.0], [-0.0, -0.0]],
+        ),
+        ("huge range", vec![[-m, -m], [m, m], [m, -m], [0.0, 5e-324]]),
+        (
+            "tiny range",
+            vec![
+                [1.0, 1.0],
+                [1.0 + f64::EPSILON, 1.0],
+                [1.0, 1.0 + f64::EPSILON],
+            ],
+        ),
+    ];
+    let mut commands: Vec<Vec<&str>> = COMMANDS.iter().map(|c| c.to_vec()).collect();
+    commands.extend([
+        vec!["alpha", "--radius", "1"],
+        vec!["alpha", "--radius", "1", "--mode", "general"],
+        vec!["chi", "--ratio", "0.5", "--allow-holes"],
+        vec!["chi", "--target-vertices", "3"],
+    ]);
+    let mut cases = Vec::new();
+    for command in &commands {
+        let mut args = command.clone();
+        args.push("p.txt");
+        for (name, points) in &sets {
+            cases.push(case(name, &args, Expect::Sound("p.txt")).file("p.txt", text_of(points)));
+        }
+        cases.push(case("empty", &args, error(&["p.txt", "empty"])).file("p.txt", ""));
+        cases.push(
+            case("comments only", &args, error(&["p.txt", "no points"]))
+                .file("p.txt", "# nothing\n"),
+        );
+        let mut allowed = args.clone();
+        allowed.push("--allow-empty");
+        // Allowed: an empty result, or the method's own clear error (no triangle).
+        cases.push(
+            case("empty allowed", &allowed, Expect::PointsOr(0, "p.txt"))
+                .file("p.txt", "# nothing\n"),
+        );
+    }
+    run_table("degenerate", cases);
+}
+
+/// Every output format × every way an output can go wrong: the input however spelled (the
+/// same name, `./`, `sub/..`, a symbolic link, a hard link), a folder, a path through a
+/// file, a missing folder, one path twice, a second target that fails after a good
+/// first. Each is an error before any work, leaving the folder as it was; a good target
+/// alone is written whole, with no temporary file beside it.
+#[test]
+fn every_output_format_refuses_every_bad_target() {
+    let formats = ["json", "geojson", "wkt", "svg", "png", "csv", "obj", "shp"];
+    let commands: [&[&str]; 4] = [
+        &["hull"],
+        &["alpha", "--optimal"],
+        &["nn-crust"],
+        &["voronoi"],
+    ];
+    let mut cases = Vec::new();
+    for ext in formats {
+        // The input has the output's extension (read as text), so that it can be named
+        // as an output.
+        let input = format!("in.{ext}");
+        for command in commands {
+            let run = |targets: &[String]| -> Vec<String> {
+                let mut args: Vec<String> = command.iter().map(|s| s.to_string()).collect();
+                args.extend([input.clone(), "--format".into(), "text".into()]);
+                for target in targets {
+                    args.extend(["-o".into(), target.clone()]);
+                }
+                args
+            };
+            let one = |target: String| run(&[target]);
+            let bad: Vec<(&str, Vec<String>, String)> = vec![
+                ("the input", one(input.clone()), "input".into()),
+                ("./input", one(format!("./{input}")), "input".into()),
+                (
+                    "sub/../input",
+                    one(format!("sub/../{input}")),
+                    "input".into(),
+                ),
+                (
+                    "a link to the input",
+                    one(format!("link.{ext}")),
+                    "input".into(),
+                ),
+                (
+                    "a hard link to the input",
+                    one(format!("hard.{ext}")),
+                    "input".into(),
+                ),
+                ("a folder", one(format!("sub.{ext}")), format!("sub.{ext}")),
+                (
+                    "through a file",
+                    one(format!("{input}/x.{ext}")),
+                    format!("x.{ext}"),
+                ),
+                (
+                    "a missing folder",
+                    one(format!("none/x.{ext}")),
+                    format!("none/x.{ext}"),
+                ),
+                (
+                    "twice",
+                    run(&[format!("o.{ext}"), format!("o.{ext}")]),
+                    format!("o.{ext}"),
+                ),
+                (
+                    "good then missing",
+                    run(&[format!("o.{ext}"), "none/o.json".into()]),
+                    "none/o.json".into(),
+                ),
+                (
+                    "missing then good",
+                    run(&["none/o.json".into(), format!("o.{ext}")]),
+                    "none/o.json".into(),
+                ),
+            ];
+            for (name, args, piece) in bad {
+                let args: Vec<&str> = args.iter().map(String::as_str).collect();
+                let (folder, link, hard) = (
+                    format!("sub.{ext}"),
+                    format!("link.{ext}"),
+                    format!("hard.{ext}"),
+                );
+                cases.push(
+                    case(name, &args, error(&[&piece]))
+                        .file(&input, SQUARE)
+                        .entry("sub", File::Dir)
+                        .entry(&folder, File::Dir)
+                        .entry(&link, File::Link(input.clone()))
+                        .entry(&hard, File::HardLink(input.clone())),
+                );
+            }
+            let written = format!("o.{ext}");
+            let args = one(written.clone());
+            let args: Vec<&str> = args.iter().map(String::as_str).collect();
+            let check: CheckFn = Box::new(move |dir, _| {
+                let names: Vec<String> = std::fs::read_dir(dir)
+                    .unwrap()
+                    .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                    .filter(|n| !n.starts_with("in."))
+                    .collect();
+                // A shapefile is its .shp, .shx and .dbf.
+                let only_outputs = names
+                    .iter()
+                    .all(|n| n.starts_with("o.") && !n.ends_with(".tmp"));
+                let size = std::fs::metadata(dir.join(&written)).map_or(0, |m| m.len());
+                (only_outputs && size > 0)
+                    .then_some(())
+                    .ok_or(format!("{names:?}, {written} of {size} bytes"))
+            });
+            cases.push(case("good", &args, Expect::Check(check)).file(&input, SQUARE));
+        }
+    }
+    run_table("targets", cases);
+}
+
+/// The binary formats' headers with every count, length and offset replaced by values that
+/// lie (0, 1, the largest, beyond the file): an error naming the file, or the points.
+#[test]
+fn binary_headers_that_lie_are_refused_or_read() {
+    let las =
+        outliner::io::las_read::write(&[([0.0, 0.0], 2), ([1.0, 0.0], 2), ([0.0, 1.0], 2)], None)
+            .unwrap();
+    let shp = shapefile_of_points();
+    let glb = corpus("gltf/tower.glb");
+    // (file, bytes, fields as (name, offset, width, big-endian)).
+    type Field = (&'static str, usize, usize, bool);
+    let formats: Vec<(&str, Vec<u8>, Vec<Field>)> = vec![
+        (
+            "p.las",
+            las,
+            vec![
+                ("header size", 94, 2, false),
+                ("offset to points", 96, 4, false),
+                ("variable records", 100, 4, false),
+                ("point format", 104, 1, false),
+                ("record length", 105, 2, false),
+                ("legacy count", 107, 4, false),
+                ("count", 247, 8, false),
+            ],
+        ),
+        (
+            "p.shp",
+            shp,
+            vec![
+                ("file code", 0, 4, true),
+                ("file length", 24, 4, true),
+                ("version", 28, 4, false),
+                ("shape type", 32, 4, false),
+                ("record number", 100, 4, true),
+                ("content length", 104, 4, true),
+                ("record shape type", 108, 4, false),
+            ],
+        ),
+        (
+            "p.glb",
+            glb,
+            vec![
+                ("version", 4, 4, false),
+                ("length", 8, 4, false),
+                ("JSON chunk length", 12, 4, false),
+                ("JSON chunk type", 16, 4, false),
+            ],
+        ),
+    ];
+    let mut cases = Vec::new();
+    for (file, bytes, fields) in formats {
+        for (name, at, width, big) in fields {
+            let mut values: Vec<u64> = vec![
+                0,
+                1,
+                2,
+                3,
+                0xff,
+                bytes.len() as u64 + 1,
+                1 << (8 * width - 1),
+            ];
+            values.push(if width == 8 {
+                u64::MAX
+            } else {
+                (1u64 << (8 * width)) - 1
+            });
+            for value in values {
+                let mut patched = bytes.clone();
+                let le = value.to_le_bytes();
+                for k in 0..width {
+                    patched[at + k] = if big { le[width - 1 - k] } else { le[k] };
+                }
+                cases.push(
+                    case(
+                        &format!("{file} {name} = {value}"),
+                        &["delaunay", file],
+                        Expect::Sound(file),
+                    )
+                    .file(file, patched),
+                );
+            }
+        }
+    }
+    run_table("headers", cases);
+}
+
+/// glTF structures: sparse accessors whose counts and indices lie, node graphs with
+/// cycles, shared or missing children and deep chains, scenes naming missing nodes.
+#[test]
+fn gltf_structures_that_lie_are_refused_or_read() {
+    let base = || -> Value { serde_json::from_str(&gltf_reading("b.bin", 36)).unwrap() };
+    let mut docs: Vec<(String, Value)> = Vec::new();
+    for (name, sparse) in [
+        (
+            "sparse count above count",
+            serde_json::json!({"count": 9, "indices": {"bufferView": 0, "componentType": 5125}, "values": {"bufferView": 0}}),
+        ),
+        (
+            "sparse count 0",
+            serde_json::json!({"count": 0, "indices": {"bufferView": 0, "componentType": 5125}, "values": {"bufferView": 0}}),
+        ),
+        (
+            "sparse indices as floats",
+            serde_json::json!({"count": 1, "indices": {"bufferView": 0, "componentType": 5126}, "values": {"bufferView": 0}}),
+        ),
+        (
+            "sparse without values",
+            serde_json::json!({"count": 1, "indices": {"bufferView": 0, "componentType": 5125}}),
+        ),
+        (
+            "sparse missing view",
+            serde_json::json!({"count": 1, "indices": {"bufferView": 7, "componentType": 5125}, "values": {"bufferView": 7}}),
+        ),
+        (
+            "sparse huge offset",
+            serde_json::json!({"count": 1, "indices": {"bufferView": 0, "byteOffset": 4_000_000_000u64, "componentType": 5125}, "values": {"bufferView": 0}}),
+        ),
+    ] {
+        let mut doc = base();
+        doc["accessors"][0]["sparse"] = sparse;
+        docs.push((name.into(), doc));
+        let mut doc = base();
+        doc["accessors"][0]["sparse"] = docs.last().unwrap().1["accessors"][0]["sparse"].clone();
+        doc["accessors"][0]
+            .as_object_mut()
+            .unwrap()
+            .remove("bufferView");
+        docs.push((format!("{name}, no bufferView"), doc));
+    }
+    let chain: Vec<Value> = (0..10_000)
+        .map(|k| {
+            if k < 9_999 {
+                serde_json::json!({"children": [k + 1]})
+            } else {
+                serde_json::json!({"mesh": 0})
+            }
+        })
+        .collect();
+    for (name, nodes, scene) in [
+        (
+            "own child",
+            serde_json::json!([{"mesh": 0, "children": [0]}]),
+            serde_json::json!([0]),
+        ),
+        (
+            "missing child",
+            serde_json::json!([{"mesh": 0, "children": [5]}]),
+            serde_json::json!([0]),
+        ),
+        (
+            "missing mesh",
+            serde_json::json!([{"mesh": 3}]),
+            serde_json::json!([0]),
+        ),
+        (
+            "scene names a missing node",
+            serde_json::json!([{"mesh": 0}]),
+            serde_json::json!([4]),
+        ),
+        (
+            "scene names a child",
+            serde_json::json!([{"children": [1]}, {"mesh": 0}]),
+            serde_json::json!([0, 1]),
+        ),
+        (
+            "scene names a node twice",
+            serde_json::json!([{"mesh": 0}]),
+            serde_json::json!([0, 0]),
+        ),
+        (
+            "no scene nodes",
+            serde_json::json!([{"mesh": 0}]),
+            serde_json::json!([]),
+        ),
+        (
+            "chain of 10000",
+            Value::Array(chain),
+            serde_json::json!([0]),
+        ),
+        (
+            "a non-finite matrix",
+            serde_json::json!([{"mesh": 0, "matrix": [1e308, 0, 0, 0, 0, 1e308, 0, 0, 0, 0, 1e308, 0, 1e308, 1e308, 0, 1]}, ]),
+            serde_json::json!([0]),
+        ),
+        (
+            "a zero scale",
+            serde_json::json!([{"mesh": 0, "scale": [0, 0, 0]}]),
+            serde_json::json!([0]),
+        ),
+    ] {
+        let mut doc = base();
+        doc["nodes"] = nodes;
+        doc["scenes"][0]["nodes"] = scene;
+        docs.push((name.into(), doc));
+    }
+    let cases = docs
+        .into_iter()
+        .map(|(name, doc)| {
+            case(&name, &["delaunay", "m.gltf"], Expect::Sound("m.gltf"))
+                .file("m.gltf", doc.to_string())
+                .file("b.bin", triangle_buffer())
+        })
+        .collect();
+    run_table("gltf-structures", cases);
+}
+
+/// Images at the edges: one pixel, one row, all foreground, all background, foreground
+/// covering the border, a checkerboard, each through every way of taking points.
+#[test]
+fn images_at_the_edges_are_refused_or_read() {
+    type Ink = fn(u32, u32) -> bool;
+    let images: Vec<(&str, u32, u32, Ink)> = vec![
+        ("1x1 white", 1, 1, |_, _| true),
+        ("1x1 black", 1, 1, |_, _| false),
+        ("one row", 9, 1, |x, _| x % 3 == 0),
+        ("one column", 1, 9, |_, y| y > 3),
+        ("all foreground", 12, 12, |_, _| true),
+        ("all background", 12, 12, |_, _| false),
+        ("frame", 12, 12, |x, y| {
+            x == 0 || y == 0 || x == 11 || y == 11
+        }),
+        ("border half", 12, 12, |x, _| x < 6),
+        ("checkerboard", 12, 12, |x, y| (x + y) % 2 == 0),
+        ("one pixel inside", 12, 12, |x, y| x == 5 && y == 5),
+    ];
+    let modes: [&[&str]; 6] = [
+        &["hull"],
+        &["hull", "--pixels", "fill"],
+        &["hull", "--pixels", "boundary"],
+        &["crust", "--pixels", "blobs"],
+        &["alpha"],
+        &["hull", "--invert"],
+    ];
+    let mut cases = Vec::new();
+    for (name, w, h, ink) in images {
+        for format in [image::ImageFormat::Png, image::ImageFormat::Jpeg] {
+            let file = if format == image::ImageFormat::Png {
+                "p.png"
+            } else {
+                "p.jpg"
+            };
+            let bytes = image_bytes(w, h, ink, format);
+            for mode in modes {
+                let mut args = mode.to_vec();
+                args.push(file);
+                cases.push(case(name, &args, Expect::Sound(file)).file(file, bytes.clone()));
+            }
+        }
+    }
+    run_table("images", cases);
 }
