@@ -244,7 +244,15 @@ impl Triangulation {
     /// The sorted distinct squared critical radii of the α-complex (CGAL's spectrum).
     fn alpha_spectrum<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         let t = &self.inner;
-        let values = py.detach(|| AlphaFiltration::new(t).squared_spectrum().to_vec());
+        let values = py.detach(|| {
+            // In input units (the filtration's values are of its scaled points).
+            let alpha = AlphaFiltration::new(t);
+            let scale = alpha.scale();
+            let squared = alpha.squared_spectrum().iter();
+            squared
+                .map(|&v| scale.square_from_unit(v))
+                .collect::<Vec<f64>>()
+        });
         values.into_pyarray(py)
     }
 
