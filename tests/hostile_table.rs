@@ -38,6 +38,8 @@ enum Expect {
     /// at least one point read and every point accounted for (`Points` of what it read),
     /// and nothing in the folder but the outputs asked for.
     Sound(&'static str),
+    /// `f` on the folder and the outcome, whatever the exit status.
+    Any(CheckFn),
 }
 
 enum File {
@@ -181,6 +183,7 @@ fn run_table(table: &str, cases: Vec<Case>) {
             Expect::Points(_) | Expect::PointsOr(..) => Err(format!("failed: {err}")),
             Expect::Check(f) if out.status.success() => f(&dir, &out),
             Expect::Check(_) => Err(format!("failed: {err}")),
+            Expect::Any(f) => f(&dir, &out),
         };
         if let Err(why) = verdict {
             failures.push(format!("{table} {k} {} {args:?}: {why}", case.name));
@@ -2227,4 +2230,133 @@ fn images_at_the_edges_are_refused_or_read() {
         }
     }
     run_table("images", cases);
+}
+
+/// The JSON result without its step times, which differ from run to run.
+fn without_times(mut json: Value) -> Value {
+    if let Some(stats) = json["stats"].as_object_mut() {
+        stats.remove("time_ms");
+    }
+    json
+}
+
+/// Batch mode on a folder holding one input of every reader, all undamaged or all damaged
+/// the same way: every input that fails alone is named as failed (and the run fails), every
+/// one that succeeds alone has its output, the same as alone, and nothing else is written.
+#[test]
+fn batch_runs_keep_every_input_to_itself() {
+    let mut cases = Vec::new();
+    let mut all: Vec<(String, Damage)> =
+        vec![("undamaged".into(), Box::new(|b: &[u8]| b.to_vec()))];
+    all.extend(damages());
+    for (damage, apply) in all {
+        // Distinct stems: the reader's extension.
+        let files: Vec<(String, Vec<u8>)> = valid_inputs()
+            .into_iter()
+            .map(|(file, bytes)| {
+                let ext = file.rsplit('.').next().unwrap();
+                (format!("in/{ext}.{ext}"), apply(&bytes))
+            })
+            .collect();
+        let names: Vec<String> = files.iter().map(|(name, _)| name.clone()).collect();
+        let check: CheckFn = Box::new(move |dir, out| {
+            let err = String::from_utf8_lossy(&out.stderr);
+            let mut failed = 0;
+            for name in &names {
+                let stem = name.rsplit('/').next().unwrap().split('.').next().unwrap();
+                let alone = run::run_in(dir, &["delaunay", name, "--json"]);
+                let written = dir.join("out").join(format!("{stem}.json"));
+                if alone.status.success() {
+                    let want = without_times(
+                        serde_json::from_slice(&alone.stdout).map_err(|e| e.to_string())?,
+                    );
+                    let got =
+                        std::fs::read(&written).map_err(|e| format!("{name}: no output: {e}"))?;
+                    let got = without_times(
+                        serde_json::from_slice(&got).map_err(|e| format!("{name}: {e}"))?,
+                    );
+                    if got != want {
+                        return Err(format!("{name}: the batch output is not the one alone"));
+                    }
+                } else {
+                    failed += 1;
+                    if written.exists() {
+                        return Err(format!("{name} failed alone but has an output"));
+                    }
+                    if !err.contains(&format!("outliner: error: {name}")) {
+                        return Err(format!("{name} failed alone and is not named: {err}"));
+                    }
+                }
+            }
+            let outputs = std::fs::read_dir(dir.join("out")).map_or(0, |d| d.count());
+            if outputs != names.len() - failed {
+                return Err(format!(
+                    "{outputs} files in out/ for {} inputs read",
+                    names.len() - failed
+                ));
+            }
+            if out.status.success() != (failed == 0) {
+                return Err(format!(
+                    "exit {:?} with {failed} inputs failed",
+                    out.status.code()
+                ));
+            }
+            Ok(())
+        });
+        let mut c = case(
+            &damage,
+            &["delaunay", "in", "--output-dir", "out", "-o", "{stem}.json"],
+            Expect::Any(check),
+        );
+        for (name, bytes) in files {
+            c = c.file(&name, bytes);
+        }
+        cases.push(c);
+    }
+    run_table("batch", cases);
+}
+
+/// A shapefile's sidecars (`.shx`, `.dbf`, `.prj`) under every damage, beside a sound
+/// `.shp`: an error naming the damaged file, or the points.
+#[test]
+fn shapefile_sidecars_survive_every_damage() {
+    use outliner::io::shapefile_write::{Shapes, write};
+    let dir = run::scratch("sidecar-fixture");
+    let path = dir.join("p.shp");
+    let prj = r#"GEOGCS["GCS_WGS_1984",DATUM["D_WGS_1984",SPHEROID["WGS_1984",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["Degree",0.0174532925199433]]"#;
+    write(
+        &path,
+        &Shapes::Points(vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]]),
+        Some(prj),
+    )
+    .unwrap();
+    let files: Vec<(String, Vec<u8>)> = ["shp", "shx", "dbf", "prj"]
+        .iter()
+        .map(|ext| {
+            (
+                format!("p.{ext}"),
+                std::fs::read(path.with_extension(ext)).unwrap(),
+            )
+        })
+        .collect();
+    let mut cases = Vec::new();
+    for damaged in ["p.shx", "p.dbf", "p.prj"] {
+        for (damage, apply) in damages() {
+            let mut c = case(
+                &format!("{damaged} {damage}"),
+                &["delaunay", "p.shp"],
+                Expect::Sound(damaged),
+            );
+            for (name, bytes) in &files {
+                let bytes = if name == damaged {
+                    apply(bytes)
+                } else {
+                    bytes.clone()
+                };
+                c = c.file(name, bytes);
+            }
+            cases.push(c);
+        }
+    }
+    run_table("sidecars", cases);
 }
