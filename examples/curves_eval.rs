@@ -33,10 +33,11 @@
 //! as `nn-ends` and `hnn-ends`, with `open_ends`.
 
 use outliner::delaunay::Triangulation;
+use outliner::geometry::BoundingBox;
 use outliner::geometry::Point;
 use outliner::reconstruct::curve::{Method, reconstruct_with};
 use outliner::reconstruct::nn_crust::NeighbourOptions;
-use outliner::render::{CurveOverlays, Scene, png};
+use outliner::render::{Color, Scene, Shapes, Style, png};
 use outliner::synth::drawn::{staircase_disk, t_junction};
 use outliner::synth::sample::{CurveSampling, Sample, TrueCurve, Truth, sample_curves};
 use outliner::synth::score::score_curves;
@@ -174,9 +175,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             if let Some(dir) = &pictures
                 && !s.is_exact()
             {
-                let scene = Scene::curves(&t, &r.reconstruction.curves, CurveOverlays::default());
+                let edges = r.reconstruction.index_edges();
+                let scene = diagnosis(&points, &truth, &edges, None);
                 let file = dir.join(format!("{}-{label}.png", case.name));
-                png::save(&scene, 700, 700, &file)?;
+                png::save(&scene, 900, 900, &file)?;
+                // A close-up of each false edge at a free stroke end.
+                for (k, e) in false_at_ends(&points, &truth, &edges).iter().enumerate() {
+                    let (p, q) = (points[e[0]], points[e[1]]);
+                    let reach = 4.0 * (p[0] - q[0]).hypot(p[1] - q[1]);
+                    let mid = [(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0];
+                    let view = BoundingBox {
+                        min: [mid[0] - reach, mid[1] - reach],
+                        max: [mid[0] + reach, mid[1] + reach],
+                    };
+                    let scene = diagnosis(&points, &truth, &edges, Some(view));
+                    let file = dir.join(format!("{}-{label}-end{k}.png", case.name));
+                    png::save(&scene, 500, 500, &file)?;
+                }
             }
         }
     }
@@ -616,10 +631,68 @@ fn shuffled(points: &[Point], truth: &Truth, seed: u64) -> (Vec<Point>, Truth, V
     )
 }
 
+/// A picture of a result against its truth: samples grey, edges found and true dark grey,
+/// false edges red, true edges missed blue; `view` crops it.
+fn diagnosis(
+    points: &[Point],
+    truth: &Truth,
+    edges: &[[usize; 2]],
+    view: Option<BoundingBox>,
+) -> Scene {
+    use std::collections::HashSet;
+    let key = |[a, b]: [usize; 2]| [a.min(b), a.max(b)];
+    let want: HashSet<[usize; 2]> = truth.edges.iter().map(|&e| key(e)).collect();
+    let got: HashSet<[usize; 2]> = edges.iter().map(|&e| key(e)).collect();
+    let segments = |set: Vec<[usize; 2]>| {
+        Shapes::Segments(
+            set.into_iter()
+                .map(|[a, b]| [points[a], points[b]])
+                .collect(),
+        )
+    };
+    let style = |color: Color, width: f64| Style {
+        fill: None,
+        stroke: Some(color),
+        stroke_width: width,
+        point_radius: 0.0,
+    };
+    let mut scene = Scene::new();
+    scene.view = view;
+    let right: Vec<[usize; 2]> = got.intersection(&want).copied().collect();
+    let wrong: Vec<[usize; 2]> = got.difference(&want).copied().collect();
+    let missed: Vec<[usize; 2]> = want.difference(&got).copied().collect();
+    scene.push(
+        "right",
+        segments(right),
+        style(Color::rgb(0x55, 0x55, 0x55), 1.0),
+    );
+    scene.push(
+        "missed",
+        segments(missed),
+        style(Color::rgb(0x1f, 0x63, 0xd6), 2.5),
+    );
+    scene.push(
+        "false",
+        segments(wrong),
+        style(Color::rgb(0xd6, 0x27, 0x28), 2.5),
+    );
+    scene.push(
+        "samples",
+        Shapes::Points(points.to_vec()),
+        Style::POINTS.with_point_radius(1.5),
+    );
+    scene
+}
+
 /// The reconstructed edges that are not true edges and end at a free stroke end: a sample
 /// with one true edge and no sample of another true curve nearer than that edge's length
 /// (ends where drawn curves meet, or coincide, are junctions, not free ends).
 fn false_edges_at_ends(points: &[Point], truth: &Truth, edges: &[[usize; 2]]) -> usize {
+    false_at_ends(points, truth, edges).len()
+}
+
+/// The edges [`false_edges_at_ends`] counts, sorted.
+fn false_at_ends(points: &[Point], truth: &Truth, edges: &[[usize; 2]]) -> Vec<[usize; 2]> {
     use std::collections::HashSet;
     let key = |[a, b]: [usize; 2]| [a.min(b), a.max(b)];
     let want: HashSet<[usize; 2]> = truth.edges.iter().map(|&e| key(e)).collect();
@@ -641,8 +714,11 @@ fn false_edges_at_ends(points: &[Point], truth: &Truth, edges: &[[usize; 2]]) ->
             .all(|w| w == v || truth.curve_of[w] == truth.curve_of[v] || squared(v, w) > reach)
     };
     let got: HashSet<[usize; 2]> = edges.iter().map(|&e| key(e)).collect();
-    got.iter()
-        .filter(|e| !want.contains(*e))
+    let mut at_ends: Vec<[usize; 2]> = got
+        .into_iter()
+        .filter(|e| !want.contains(e))
         .filter(|e| e.iter().any(|&v| v < around.len() && free(v)))
-        .count()
+        .collect();
+    at_ends.sort_unstable();
+    at_ends
 }
