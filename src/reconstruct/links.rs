@@ -90,6 +90,12 @@ impl Links {
         self.size[r]
     }
 
+    /// The component of `v`, named by one of its vertices' indices (the same for every
+    /// vertex of the component until the next link).
+    pub(crate) fn component(&mut self, v: VertexId) -> usize {
+        self.root(v.index())
+    }
+
     /// Whether `a` and `b` are in one component.
     pub(crate) fn connected(&mut self, a: VertexId, b: VertexId) -> bool {
         self.root(a.index()) == self.root(b.index())

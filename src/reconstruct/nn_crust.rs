@@ -3,7 +3,7 @@
 
 use super::crust::CurveReconstruction;
 use super::links::{Links, longer};
-use super::strokes::{StrokeOptions, facing_ends, junctions};
+use super::strokes::{StrokeOptions, close_gaps, junctions};
 use crate::delaunay::{Triangulation, VertexId};
 use crate::geometry::{Angle, angle, distance_order, lexicographic};
 use crate::parallel;
@@ -101,10 +101,10 @@ pub fn nn_crust(t: &Triangulation) -> CurveReconstruction {
 /// did not choose leaves r only one choice (its other edge), and r agrees. The gap
 /// condition cuts a true edge only where a stretch is sampled more than 2.5 times as
 /// sparsely as at both its ends. Ends left with one edge are then joined as
-/// [`strokes`](super::strokes) joins them: two ends that face each other across a short
-/// gap (a dashed curve; see [`StrokeOptions::bridge`]), and an end to the middle of a
+/// [`strokes`](super::strokes) joins them: ends that face each other across short gaps
+/// where the joins close a loop (a dashed closed curve; see [`StrokeOptions::bridge`]), and an end to the middle of a
 /// stroke it runs into (a T-junction: the stroke runs across, it lies ahead within
-/// [`StrokeOptions::gap`] times the end's edge).
+/// [`StrokeOptions::reach`] times the end's edge).
 ///
 /// # Complexity
 /// As [`nn_crust`], plus one pass over the Delaunay neighbours of the stroke ends.
@@ -187,14 +187,9 @@ fn open_ends(
     for &[a, b] in &agreed.edges {
         links.link(a, b);
     }
-    let bridges = facing_ends(t, &links, StrokeOptions::default().bridge);
-    for &[p, q] in &bridges {
-        if links.degree(p) == 1 && links.degree(q) == 1 {
-            links.link(p, q);
-        }
-    }
-    let joins = junctions(t, &links, gap);
-    if joins.is_empty() && bridges.is_empty() {
+    let bridges = close_gaps(t, &mut links, StrokeOptions::default().bridge);
+    let joins = junctions(t, &links, StrokeOptions::default().reach);
+    if joins.is_empty() && bridges == 0 {
         return agreed;
     }
     let mut edges = links.into_edges();

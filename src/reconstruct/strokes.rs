@@ -29,19 +29,25 @@ pub struct StrokeOptions {
     /// Two chain ends that face each other (each lies within 60° of the other's
     /// continuation, each is the other's nearest such end, and they are Delaunay
     /// neighbours) are joined when their distance is at most this many times the edge at
-    /// one of them: a sparse stretch of one curve, not two strokes.
+    /// one of them and the joins close a loop: a dashed or sparse stretch of a closed
+    /// curve, not two strokes that stop short of each other.
     pub bridge: f64,
     /// Whether stroke ends are joined to the middle of a stroke they run into.
     pub junctions: bool,
+    /// An end is joined to a stroke it runs into (a T-junction) only when that stroke's
+    /// sample is at most this many times the end's own edge away: strokes that truly
+    /// meet, not one that stops short of the other.
+    pub reach: f64,
 }
 
 impl Default for StrokeOptions {
-    /// `gap` 2.5, `bridge` 8, junctions on.
+    /// `gap` 2.5, `bridge` 8, junctions on, `reach` 1.5.
     fn default() -> StrokeOptions {
         StrokeOptions {
             gap: 2.5,
             bridge: 8.0,
             junctions: true,
+            reach: 1.5,
         }
     }
 }
@@ -60,10 +66,13 @@ impl Default for StrokeOptions {
 ///    proximity; the length rule keeps stroke ends open and the degree rule keeps
 ///    corners (each corner sample keeps its two shortest admissible edges whatever their
 ///    angle).
-/// 2. With `junctions`, each end `p` of an open chain (its one edge going to `a`) is
+/// 2. Chain ends that face each other across a short gap are joined where the joins close
+///    a loop (see [`StrokeOptions::bridge`]).
+/// 3. With `junctions`, each end `p` of an open chain (its one edge going to `a`) is
 ///    joined to its nearest Delaunay neighbour `q` that already has two edges, lies ahead of
-///    `p` (the angle `a, p, q` is obtuse) and is at most `gap` times `|pa|` away. All ends
-///    choose at once, from the result of step 1.
+///    `p` (the angle `a, p, q` is obtuse), is at most `reach` times `|pa|` away, and
+///    where the stroke through `q` runs across the end's direction. All ends choose at
+///    once, from the result of step 2.
 ///
 /// # Complexity
 /// Sorting the 3n Delaunay edges: O(n log n) after the triangulation.
@@ -120,13 +129,9 @@ pub fn strokes(t: &Triangulation, options: &StrokeOptions) -> CurveReconstructio
         }
         links.link(a, b);
     }
-    for [p, q] in facing_ends(t, &links, options.bridge) {
-        if links.degree(p) == 1 && links.degree(q) == 1 {
-            links.link(p, q);
-        }
-    }
+    close_gaps(t, &mut links, options.bridge);
     if options.junctions {
-        let joins = junctions(t, &links, options.gap);
+        let joins = junctions(t, &links, options.reach);
         for [p, q] in joins {
             if !links.linked(p, q) {
                 links.link(p, q);
@@ -153,8 +158,43 @@ fn ahead(back: Point, at: Point, to: Point) -> f64 {
     )
 }
 
+/// Joins the chain ends that face each other across a short gap (see
+/// [`StrokeOptions::bridge`]) where the joins close loops: every bridge is tried, and
+/// kept only when the piece it is part of then has no end left (a dashed or sparsely
+/// sampled closed curve). Two strokes of a drawing that stop short of each other stay
+/// apart. Returns how many bridges were kept.
+pub(crate) fn close_gaps(t: &Triangulation, links: &mut Links, bridge: f64) -> usize {
+    let mut trial = links.clone();
+    let mut tried = Vec::new();
+    for [p, q] in facing_ends(t, links, bridge) {
+        if trial.degree(p) == 1 && trial.degree(q) == 1 {
+            trial.link(p, q);
+            tried.push([p, q]);
+        }
+    }
+    if tried.is_empty() {
+        return 0;
+    }
+    let n = t.points().len();
+    let mut open = vec![false; n];
+    for v in (0..n).map(VertexId::from_index) {
+        if trial.degree(v) == 1 {
+            let root = trial.component(v);
+            open[root] = true;
+        }
+    }
+    let mut kept = 0;
+    for [p, q] in tried {
+        if !open[trial.component(p)] {
+            links.link(p, q);
+            kept += 1;
+        }
+    }
+    kept
+}
+
 /// Pairs of chain ends that face each other (see [`StrokeOptions::bridge`]).
-pub(crate) fn facing_ends(t: &Triangulation, links: &Links, bridge: f64) -> Vec<[VertexId; 2]> {
+fn facing_ends(t: &Triangulation, links: &Links, bridge: f64) -> Vec<[VertexId; 2]> {
     let ends = chain_ends(t, links);
     let mut back = vec![None; t.points().len()];
     for &(p, a) in &ends {
@@ -191,9 +231,9 @@ pub(crate) fn facing_ends(t: &Triangulation, links: &Links, bridge: f64) -> Vec<
 }
 
 /// The T-junction edges: from each chain end, the nearest Delaunay neighbour ahead of it
-/// that already has two edges, at most `gap` times as far as its edge is long, and
+/// that already has two edges, at most `reach` times as far as its edge is long, and
 /// where the stroke it meets runs across (not along) the end's direction.
-pub(crate) fn junctions(t: &Triangulation, links: &Links, gap: f64) -> Vec<[VertexId; 2]> {
+pub(crate) fn junctions(t: &Triangulation, links: &Links, reach: f64) -> Vec<[VertexId; 2]> {
     let mut joins = Vec::new();
     for (p, a) in chain_ends(t, links) {
         let (at, back) = (t.point(p), t.point(a));
@@ -215,7 +255,7 @@ pub(crate) fn junctions(t: &Triangulation, links: &Links, gap: f64) -> Vec<[Vert
             .into_iter()
             .filter(|&q| q != a && links.degree(q) == 2)
             .filter(|&q| angle(back, at, t.point(q)) == Angle::Obtuse)
-            .filter(|&q| !longer(t, [p, q], gap, [p, a]))
+            .filter(|&q| !longer(t, [p, q], reach, [p, a]))
             .min_by(|&x, &y| {
                 let (px, py) = (t.point(x), t.point(y));
                 nearer(distance_order(at, px, py), px, py)
@@ -251,6 +291,40 @@ mod tests {
         let r = run(&points);
         assert_eq!(r.edges.len(), 15, "{:?}", r.edges);
         assert_eq!(r.curves.branch_vertices, [VertexId::from_index(5)]);
+    }
+
+    #[test]
+    fn a_stroke_that_stops_short_is_not_joined() {
+        // The stem ends two of its spacings above the bar: it stops short.
+        let mut points: Vec<[f64; 2]> = (0..21).map(|i| [i as f64 * 0.1, 0.0]).collect();
+        points.extend((2..11).map(|i| [1.0, i as f64 * 0.1]));
+        let r = run(&points);
+        assert_eq!(r.edges.len(), 28, "{:?}", r.edges);
+        assert!(r.curves.branch_vertices.is_empty());
+    }
+
+    #[test]
+    fn a_dashed_circle_closes_and_two_strokes_in_line_stay_apart() {
+        // Eight dashes of six samples 0.1 apart round a circle, 0.3 between dashes: the
+        // bridges close one loop.
+        let radius = 8.0 * (5.0 * 0.1 + 0.3) / std::f64::consts::TAU;
+        let points: Vec<[f64; 2]> = (0..8)
+            .flat_map(|dash| (0..6).map(move |i| dash as f64 * 0.8 + i as f64 * 0.1))
+            .map(|s| (s / radius).sin_cos())
+            .map(|(sin, cos)| [radius * cos, radius * sin])
+            .collect();
+        let r = run(&points);
+        assert_eq!(r.edges.len(), 48);
+        assert!(r.curves.curves.len() == 1 && r.curves.curves[0].closed);
+        // Two strokes in line, 0.3 apart end to end: a bridge would close no loop.
+        let points: Vec<[f64; 2]> = (0..11)
+            .map(|i| i as f64 * 0.1)
+            .chain((0..11).map(|i| 1.3 + i as f64 * 0.1))
+            .map(|x| [x, 0.0])
+            .collect();
+        let r = run(&points);
+        assert_eq!(r.edges.len(), 20);
+        assert_eq!(r.curves.curves.len(), 2);
     }
 
     #[test]
