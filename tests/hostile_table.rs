@@ -2360,3 +2360,96 @@ fn shapefile_sidecars_survive_every_damage() {
     }
     run_table("sidecars", cases);
 }
+
+/// File names holding control characters (an escape sequence, a bell, a newline, a tab,
+/// DEL) or thousands of characters, as inputs and as outputs, one and in batch: the error
+/// line escapes them and stays short (both checked on every run), and still says what was
+/// wrong.
+#[test]
+fn names_with_control_characters_or_thousands_of_characters_are_escaped_and_cut() {
+    let long = "n".repeat(3000);
+    let names = [
+        "a\u{1b}[2J\u{1b}[31mb".to_string(),
+        "bell\u{7}".into(),
+        "new\nline".into(),
+        "tab\there".into(),
+        "del\u{7f}".into(),
+        "zero\u{200b}width".into(),
+        long.clone(),
+    ];
+    let mut cases = Vec::new();
+    for name in &names {
+        let file = format!("{}.txt", name.chars().take(200).collect::<String>());
+        cases.push(
+            case(
+                "empty input",
+                &["hull", &file],
+                error(&["the input is empty"]),
+            )
+            .file(&file, ""),
+        );
+        cases.push(case(
+            "missing input",
+            &["hull", &format!("{name}.txt")],
+            error(&["outliner: error: "]),
+        ));
+        cases.push(
+            case(
+                "bad line",
+                &["hull", &file],
+                error(&[":2:", "expected two numbers"]),
+            )
+            .file(&file, "0 0\nx\n1 1\n"),
+        );
+        cases.push(
+            case(
+                "output in a missing folder",
+                &["hull", "p.txt", "-o", &format!("{name}/o.json")],
+                error(&["does not exist"]),
+            )
+            .file("p.txt", SQUARE),
+        );
+        let output = format!("{}.json", name.chars().take(200).collect::<String>());
+        let written = output.clone();
+        let whole: CheckFn = Box::new(move |dir, _| {
+            let json: Value = serde_json::from_slice(
+                &std::fs::read(dir.join(&written)).map_err(|e| e.to_string())?,
+            )
+            .map_err(|e| e.to_string())?;
+            (json["input"]["points"] == 5)
+                .then_some(())
+                .ok_or(format!("{json}"))
+        });
+        cases.push(
+            case(
+                "output named strangely",
+                &["hull", "p.txt", "-o", &output],
+                Expect::Check(whole),
+            )
+            .file("p.txt", SQUARE),
+        );
+        let batch: CheckFn = Box::new(|dir, out| {
+            let err = String::from_utf8_lossy(&out.stderr);
+            let good = dir.join("out/good.json").exists();
+            (!out.status.success()
+                && good
+                && err.contains("1 of 2 inputs failed")
+                && err.contains("the input is empty"))
+            .then_some(())
+            .ok_or(format!(
+                "{:?}, out/good.json {good}: {err}",
+                out.status.code()
+            ))
+        });
+        cases.push(
+            case(
+                "batch",
+                &["hull", "in", "--output-dir", "out", "-o", "{stem}.json"],
+                Expect::Any(batch),
+            )
+            .file("in/good.txt", SQUARE)
+            .file(&format!("in/{file}"), ""),
+        );
+    }
+    run_table("names", cases);
+}

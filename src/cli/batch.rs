@@ -14,6 +14,7 @@ use super::atomic::check_outputs;
 use super::error::CliError;
 use super::pipeline::{Method, run as run_one};
 use super::progress;
+use outliner::io::echo::terminal_line;
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::io::Write;
@@ -119,7 +120,10 @@ pub fn run(method: &dyn Method, args: &RunArgs, quiet: bool) -> Result<(), CliEr
                 writeln!(stdout, "{input}: {}", written.join(", ")).map_err(CliError::stdout)?;
             }
             Err(error) => {
-                eprintln!("outliner: error: {}", naming(&input, &error));
+                eprintln!(
+                    "outliner: error: {}",
+                    terminal_line(&naming(&input, &error))
+                );
                 failed.push(input);
             }
         }

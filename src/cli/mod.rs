@@ -26,6 +26,7 @@ mod targets;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use crust::{CurveMethod, Curves};
+use outliner::io::echo::terminal_line;
 use outliner::reconstruct::nn_crust::NeighbourOptions;
 use pipeline::run;
 use std::path::PathBuf;
@@ -356,7 +357,7 @@ pub fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(CliError::BrokenPipe) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("outliner: error: {e}");
+            eprintln!("outliner: error: {}", terminal_line(&e.to_string()));
             ExitCode::FAILURE
         }
     }

@@ -2,6 +2,7 @@
 //! redrawn in place. Silent unless standard error is a terminal and `--quiet` is off, and
 //! for stages shorter than [`DELAY`], so small inputs and pipelines see nothing.
 
+use outliner::io::echo::terminal_line;
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, mpsc};
@@ -31,7 +32,7 @@ pub fn hide_stages() {
 /// Prints `outliner: warning: {message}` on standard error, unless `--quiet`.
 pub fn warn(message: &str) {
     if !QUIET.load(Ordering::Relaxed) {
-        eprintln!("outliner: warning: {message}");
+        eprintln!("outliner: warning: {}", terminal_line(message));
     }
 }
 
