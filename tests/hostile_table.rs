@@ -1386,7 +1386,10 @@ fn readers_never_leave_the_inputs_folder() {
 /// A shapefile (`.shp` only) of three points, as written by the library.
 fn shapefile_of_points() -> Vec<u8> {
     use outliner::io::shapefile_write::{Shapes, write};
-    let dir = run::scratch("shapefile-fixture");
+    // A folder of its own per call: the tests run at once, and several make this fixture.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = run::scratch(&format!("shapefile-fixture-{call}"));
     let path = dir.join("p.shp");
     write(
         &path,
@@ -2452,4 +2455,40 @@ fn names_with_control_characters_or_thousands_of_characters_are_escaped_and_cut(
         );
     }
     run_table("names", cases);
+}
+
+/// Numbers in messages are written short: a spacing of 10⁻³⁰⁰ is `1e-300`, not three
+/// hundred digits.
+#[test]
+fn numbers_in_messages_are_short() {
+    let building = corpus("obj/building.obj");
+    let cases = vec![
+        case(
+            "tiny spacing",
+            &[
+                "hull",
+                "b.obj",
+                "--slice",
+                "y=1",
+                "--slice-spacing",
+                "1e-300",
+            ],
+            error(&["b.obj: a spacing of 1e-300 along a cut", "gives more than"]),
+        )
+        .file("b.obj", building.clone()),
+        case(
+            "subnormal spacing",
+            &[
+                "hull",
+                "b.obj",
+                "--slice",
+                "y=1",
+                "--slice-spacing",
+                "5e-324",
+            ],
+            error(&["a spacing of 5e-324 along"]),
+        )
+        .file("b.obj", building),
+    ];
+    run_table("numbers", cases);
 }

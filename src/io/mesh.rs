@@ -409,7 +409,7 @@ pub enum MeshError {
         max: f64,
     },
     /// The sampling spacing is not a positive finite number.
-    #[error("the slice spacing must be a positive number, found {0}")]
+    #[error("the slice spacing must be a positive number, found {0:?}")]
     Spacing(f64),
     /// A vertex position is not finite (NaN or infinite, as written or after the node
     /// transforms).
@@ -425,7 +425,7 @@ pub enum MeshError {
     NoDefaultSpacing,
     /// The spacing would give too many points.
     #[error(
-        "a spacing of {spacing} along a cut {length} long gives more than {MAX_SECTION_POINTS} points"
+        "a spacing of {spacing:?} along a cut {length:?} long gives more than {MAX_SECTION_POINTS} points"
     )]
     TooManySamples {
         /// The spacing asked for.
