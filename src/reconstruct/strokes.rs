@@ -69,9 +69,9 @@ impl Default for StrokeOptions {
 /// 2. Chain ends that face each other across a short gap are joined where the joins close
 ///    a loop (see [`StrokeOptions::bridge`]).
 /// 3. With `junctions`, each end `p` of an open chain (its one edge going to `a`) is
-///    joined to its nearest Delaunay neighbour `q` that already has two edges, lies ahead of
-///    `p` (the angle `a, p, q` is obtuse), is at most `reach` times `|pa|` away, and
-///    where the stroke through `q` runs across the end's direction. All ends choose at
+///    joined to the Delaunay neighbour `q` most nearly straight ahead that already has two
+///    edges, lies ahead of `p` (the angle `a, p, q` is obtuse), is at most `reach` times
+///    `|pa|` away, and has an edge running across the end's direction. All ends choose at
 ///    once, from the result of step 2.
 ///
 /// # Complexity
@@ -230,25 +230,31 @@ fn facing_ends(t: &Triangulation, links: &Links, bridge: f64) -> Vec<[VertexId; 
     pairs
 }
 
-/// The T-junction edges: from each chain end, the nearest Delaunay neighbour ahead of it
-/// that already has two edges, at most `reach` times as far as its edge is long, and
-/// where the stroke it meets runs across (not along) the end's direction.
+/// The T-junction edges: from each chain end, the Delaunay neighbour most nearly straight
+/// ahead of it (the nearest of equally straight ones) that already has two edges and is
+/// at most `reach` times as far as the end's edge is long, where one of the edges there
+/// runs across (not along) the end's direction.
 pub(crate) fn junctions(t: &Triangulation, links: &Links, reach: f64) -> Vec<[VertexId; 2]> {
     let mut joins = Vec::new();
     for (p, a) in chain_ends(t, links) {
         let (at, back) = (t.point(p), t.point(a));
-        // The stroke's direction at q: from one of its neighbours to the other (either
-        // way round, so it does not depend on which was linked first).
+        let direction = [at[0] - back[0], at[1] - back[1]];
+        // The end runs across the stroke at q when one of q's two edges crosses its
+        // direction (either edge, so a corner of the stroke at q counts, and the answer
+        // does not depend on which edge was linked first).
         let across = |q: VertexId| {
-            let [Some(q0), Some(q1)] = links.first_two(q) else {
-                return false;
-            };
-            let (from, to) = (t.point(q0), t.point(q1));
-            let cos = cosine(
-                [at[0] - back[0], at[1] - back[1]],
-                [to[0] - from[0], to[1] - from[1]],
-            );
-            cos.abs() < 0.8
+            let there = t.point(q);
+            links.first_two(q).into_iter().flatten().any(|u| {
+                let other = t.point(u);
+                cosine(direction, [other[0] - there[0], other[1] - there[1]]).abs() < 0.8
+            })
+        };
+        // The candidate most nearly straight ahead (a greedy chain can turn a corner at
+        // the junction sample, leaving the stroke that meets it an end pointing at it);
+        // equally straight ones by distance, then by coordinates.
+        let ahead = |q: VertexId| {
+            let there = t.point(q);
+            cosine(direction, [there[0] - at[0], there[1] - at[1]])
         };
         let best = t
             .neighbors(p)
@@ -258,7 +264,9 @@ pub(crate) fn junctions(t: &Triangulation, links: &Links, reach: f64) -> Vec<[Ve
             .filter(|&q| !longer(t, [p, q], reach, [p, a]))
             .min_by(|&x, &y| {
                 let (px, py) = (t.point(x), t.point(y));
-                nearer(distance_order(at, px, py), px, py)
+                ahead(y)
+                    .total_cmp(&ahead(x))
+                    .then_with(|| nearer(distance_order(at, px, py), px, py))
             });
         if let Some(q) = best.filter(|&q| across(q)) {
             joins.push([p, q]);
@@ -291,6 +299,17 @@ mod tests {
         let r = run(&points);
         assert_eq!(r.edges.len(), 15, "{:?}", r.edges);
         assert_eq!(r.curves.branch_vertices, [VertexId::from_index(5)]);
+    }
+
+    #[test]
+    fn a_slanted_junction_joins_the_straight_way() {
+        // A branch leaving the bar's middle sample at 60°: the greedy growth gives the
+        // middle sample the branch and one side of the bar, so the other side's end points
+        // at it and joins it (not the branch's first sample, which is nearer).
+        let s = crate::synth::drawn::t_junction(20, 60.0, 1);
+        let r = run(&s.points);
+        let score = crate::synth::score::score_curves(&s.truth, &r.index_edges());
+        assert!(score.is_exact(), "{score:?}");
     }
 
     #[test]
