@@ -213,7 +213,14 @@ fn clip_closer_to(polygon: &[Point], s: Point, q: Point) -> Vec<Point> {
             out.push(a);
         }
         if (da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0) {
-            let f = (da / 2.0) / (da / 2.0 - db / 2.0);
+            // da and db have opposite signs: their difference overflows only when both
+            // are huge, and then their halves do not; halving the smallest subnormals
+            // would flush them to 0 (and the fraction to 0 / 0).
+            let f = if (da - db).is_finite() {
+                da / (da - db)
+            } else {
+                (da / 2.0) / (da / 2.0 - db / 2.0)
+            };
             // A coordinate a and b share is kept exactly (a crossing on a box edge stays on it).
             let between = |x: f64, y: f64| if x == y { x } else { x * (1.0 - f) + y * f };
             out.push([between(a[0], b[0]), between(a[1], b[1])]);
@@ -226,6 +233,28 @@ fn clip_closer_to(polygon: &[Point], s: Point, q: Point) -> Vec<Point> {
 mod tests {
     use crate::delaunay::{Triangulation, VertexId};
     use crate::geometry::BoundingBox;
+
+    /// Found by fuzzing (round 4, the shapefile target): sides of the smallest subnormals
+    /// were halved to zero, and the crossing fraction came out 0 / 0, a NaN corner.
+    #[test]
+    fn cells_of_subnormal_sites_are_finite() {
+        let points = [
+            [0.0, 0.0],
+            [0.0, 0.0],
+            [0.0, 2.0000000074505806],
+            [2.5e-323, 0.0],
+            [0.0, 5.31017013e-315],
+        ];
+        let t = Triangulation::new(&points).unwrap();
+        let bounds = BoundingBox::of(&points).unwrap();
+        for i in 0..points.len() {
+            let cell = t.voronoi().clipped_cell(VertexId::from_index(i), bounds);
+            assert!(
+                cell.iter().flatten().all(|c| c.is_finite()),
+                "{i}: {cell:?}"
+            );
+        }
+    }
 
     /// Found by fuzzing and by the issue: at 10³⁰⁰ the bisectors' arithmetic overflowed and
     /// the cells came out NaN. Every cell is finite, and at every scale the cells are the
