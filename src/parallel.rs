@@ -74,6 +74,24 @@ pub(crate) fn map_with<I: Sync, S, T: Send>(
     items.iter().map(|item| value(&mut space, item)).collect()
 }
 
+/// `work(range)` for the consecutive ranges of `0..n` of `size` items each (the last one
+/// shorter), in order; the ranges run on all threads when `n` is worth it.
+pub(crate) fn map_ranges<T: Send>(
+    n: usize,
+    size: usize,
+    work: impl Fn(std::ops::Range<usize>) -> T + Sync + Send,
+) -> Vec<T> {
+    let size = size.max(1);
+    let range = |k: usize| k * size..((k + 1) * size).min(n);
+    let count = n.div_ceil(size);
+    #[cfg(feature = "parallel")]
+    if n >= SMALLEST_SPLIT {
+        use rayon::iter::{IntoParallelIterator, ParallelIterator};
+        return (0..count).into_par_iter().map(|k| work(range(k))).collect();
+    }
+    (0..count).map(|k| work(range(k))).collect()
+}
+
 /// Runs `a` and `b`, at the same time when `size` (the work's item count) is worth it.
 pub(crate) fn join(size: usize, a: impl FnOnce() + Send, b: impl FnOnce() + Send) {
     #[cfg(feature = "parallel")]
@@ -121,6 +139,14 @@ mod tests {
                 .iter()
                 .zip(&slots)
                 .all(|(&l, v)| l == v.to_string().len())
+        );
+
+        let sums = map_ranges(n, 999, |r| r.map(key).max());
+        assert_eq!(sums.len(), n.div_ceil(999));
+        assert!(
+            sums.iter()
+                .enumerate()
+                .all(|(k, &s)| { s == (k * 999..((k + 1) * 999).min(n)).map(key).max() })
         );
 
         let (mut left, mut right) = (Vec::new(), Vec::new());

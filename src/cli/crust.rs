@@ -11,7 +11,7 @@ use outliner::geometry::nesting::nest;
 use outliner::io::geojson::CoordinateCurve;
 use outliner::io::json::Output;
 use outliner::io::raster::PixelMode;
-use outliner::reconstruct::crust::{CrustError, CurveReconstruction, crust_report};
+use outliner::reconstruct::crust::{CrustError, CurveReconstruction, crust};
 use outliner::reconstruct::nn_crust::{NeighbourOptions, nn_crust_with};
 use outliner::render::{CurveOverlays, Scene};
 use std::time::Instant;
@@ -77,9 +77,9 @@ impl Method for Curves<'_> {
         let t = job.triangulation()?;
         let clock = Instant::now();
         let result = match self.method {
-            CurveMethod::Crust => crust_report(t)
-                .map(|r| r.reconstruction)
-                .map_err(|e: CrustError| CliError::Usage(format!("{}: {e}", job.input)))?,
+            CurveMethod::Crust => {
+                crust(t).map_err(|e: CrustError| CliError::Usage(format!("{}: {e}", job.input)))?
+            }
             CurveMethod::NnCrust => nn_crust_with(t, &self.options),
         };
         let times = vec![(self.name(), ms(clock))];

@@ -4,9 +4,11 @@
 //! Also home of [`CurveReconstruction`], the result shared with
 //! [`nn_crust`](super::nn_crust).
 
+mod local;
+
 use super::boundary::{Curves, curves};
 use crate::delaunay::{Triangulation, TriangulationError, VertexId};
-use crate::geometry::Point;
+use crate::geometry::{BoundingBox, Point, lexicographic};
 use crate::parallel;
 
 /// A curve reconstruction: the chosen Delaunay edges and the curves they form.
@@ -174,7 +176,24 @@ pub struct CrustReport {
 /// # }
 /// ```
 pub fn crust(t: &Triangulation) -> Result<CurveReconstruction, CrustError> {
-    crust_report(t).map(|r| r.reconstruction)
+    if t.is_collinear() {
+        return Ok(CurveReconstruction::from_edges(t.edges().collect()));
+    }
+    let centers = local::centers(t);
+    let bbox = BoundingBox::of(t.points());
+    if let Some(bbox) = bbox.filter(|_| local::in_safe_range(t.points())) {
+        let grid = local::Grid::new(bbox, &centers);
+        let cx = local::Context {
+            t,
+            centers: &centers,
+            grid: &grid,
+        };
+        if let Some(edges) = local::crust_edges(&cx) {
+            return Ok(CurveReconstruction::from_edges(edges));
+        }
+    }
+    let vertices: Vec<Point> = t.triangle_ids().map(|tri| centers[tri.index()]).collect();
+    with_vertices(t, &vertices)
 }
 
 /// The crust, with an account of the Voronoi vertices: how many there were, how many
@@ -200,19 +219,52 @@ pub fn crust(t: &Triangulation) -> Result<CurveReconstruction, CrustError> {
 /// # }
 /// ```
 pub fn crust_report(t: &Triangulation) -> Result<CrustReport, CrustError> {
+    let reconstruction = crust(t)?;
     if t.is_collinear() {
         return Ok(CrustReport {
-            reconstruction: CurveReconstruction::from_edges(t.edges().collect()),
+            reconstruction,
             ..CrustReport::default()
         });
     }
     let voronoi = t.voronoi();
-    with_vertices(t, voronoi.vertices())
+    let (finite, unrepresentable): (Vec<Point>, Vec<Point>) = voronoi
+        .vertices()
+        .iter()
+        .partition(|v| v.iter().all(|c| c.is_finite()));
+    let (on_samples, coincident) = coincidences(t, finite);
+    Ok(CrustReport {
+        reconstruction,
+        voronoi_vertices: voronoi.vertices().len(),
+        on_samples,
+        coincident,
+        unrepresentable: unrepresentable.len(),
+    })
+}
+
+/// Of the (finite) Voronoi `vertices`: how many coincide with a sample, and how many with
+/// another Voronoi vertex and no sample (all but one of each such group).
+fn coincidences(t: &Triangulation, mut vertices: Vec<Point>) -> (usize, usize) {
+    let mut samples: Vec<Point> = t.points().to_vec();
+    parallel::sort_unstable_by(&mut samples, |a, b| lexicographic(*a, *b));
+    parallel::sort_unstable_by(&mut vertices, |a, b| lexicographic(*a, *b));
+    let (mut on_samples, mut coincident) = (0, 0);
+    for group in vertices.chunk_by(|a, b| a == b) {
+        if samples
+            .binary_search_by(|s| lexicographic(*s, group[0]))
+            .is_ok()
+        {
+            on_samples += group.len();
+        } else {
+            coincident += group.len() - 1;
+        }
+    }
+    (on_samples, coincident)
 }
 
 /// The crust of the samples of `t` (not collinear) with `vertices` for their Voronoi
-/// vertices.
-fn with_vertices(t: &Triangulation, vertices: &[Point]) -> Result<CrustReport, CrustError> {
+/// vertices, from the triangulation of both: the general way, for the inputs and edges the
+/// local decision leaves open.
+fn with_vertices(t: &Triangulation, vertices: &[Point]) -> Result<CurveReconstruction, CrustError> {
     let samples: Vec<VertexId> = (0..t.points().len())
         .filter(|&i| t.is_vertex(i))
         .map(VertexId::from_index)
@@ -224,13 +276,10 @@ fn with_vertices(t: &Triangulation, vertices: &[Point]) -> Result<CrustReport, C
         points.push(t.point(v));
         role.push(Some(v));
     }
-    let mut unrepresentable = 0;
     for &v in vertices {
         if v.iter().all(|c| c.is_finite()) {
             points.push(v);
             role.push(None);
-        } else {
-            unrepresentable += 1;
         }
     }
     let both = Triangulation::new(&points).map_err(CrustError::Triangulation)?;
@@ -242,24 +291,11 @@ fn with_vertices(t: &Triangulation, vertices: &[Point]) -> Result<CrustReport, C
             role[kept] = Some(sample);
         }
     }
-    let (mut on_samples, mut coincident) = (0, 0);
-    for &[merged, kept] in both.duplicates() {
-        match (role[merged], role[kept]) {
-            (None, None) => coincident += 1,
-            _ => on_samples += 1,
-        }
-    }
     let edges: Vec<[VertexId; 2]> = both
         .edges()
         .filter_map(|[a, b]| Some([role[a.index()]?, role[b.index()]?]))
         .collect();
-    Ok(CrustReport {
-        reconstruction: CurveReconstruction::from_edges(edges),
-        voronoi_vertices: vertices.len(),
-        on_samples,
-        coincident,
-        unrepresentable,
-    })
+    Ok(CurveReconstruction::from_edges(edges))
 }
 
 #[cfg(test)]
@@ -312,7 +348,7 @@ mod tests {
             .filter(|p| p[1] <= 1e4)
             .collect();
         let dropped = with_vertices(&t, &near).unwrap();
-        assert!(dropped.reconstruction.edges.contains(&[v(0), v(1)]));
+        assert!(dropped.edges.contains(&[v(0), v(1)]));
     }
 
     /// A Voronoi vertex that lands exactly on a sample (possible only through the rounding
@@ -327,15 +363,80 @@ mod tests {
         let t = Triangulation::new(&points).unwrap();
         let voronoi = t.voronoi();
         let plain = with_vertices(&t, voronoi.vertices()).unwrap();
-        assert_eq!(plain.on_samples, 0);
-        assert_eq!(plain.reconstruction.edges.len(), 30);
+        assert_eq!(coincidences(&t, voronoi.vertices().to_vec()).0, 0);
+        assert_eq!(plain.edges.len(), 30);
         for k in [0, 7, 29] {
             let mut vertices = voronoi.vertices().to_vec();
             vertices.insert(k % vertices.len(), points[k]);
             vertices.push(points[k]);
+            assert_eq!(coincidences(&t, vertices.clone()).0, 2, "sample {k}");
             let with = with_vertices(&t, &vertices).unwrap();
-            assert_eq!(with.on_samples, 2, "sample {k}");
-            assert_eq!(with.reconstruction, plain.reconstruction, "sample {k}");
+            assert_eq!(with, plain, "sample {k}");
+        }
+    }
+
+    /// The crust decided edge by edge is the crust of the second triangulation, and is
+    /// decided locally (no fallback), on random points, rounded (tied) points, grids,
+    /// cocircular points and curve samples.
+    #[test]
+    fn the_local_decision_is_the_second_triangulation() {
+        let mut random = crate::geometry::xorshift(7);
+        let mut uniform = move |scale: f64| (random() >> 11) as f64 / (1u64 << 53) as f64 * scale;
+        let mut sets: Vec<Vec<Point>> = Vec::new();
+        for n in [4, 5, 8, 20, 100, 500]
+            .into_iter()
+            .chain((0..120).map(|k| 30 + 7 * k))
+        {
+            sets.push((0..n).map(|_| [uniform(1.0), uniform(1.0)]).collect());
+            sets.push(
+                (0..n)
+                    .map(|_| [uniform(8.0).round(), uniform(8.0).round()])
+                    .collect(),
+            );
+            sets.push(
+                (0..n)
+                    .map(|i| (i as f64 * std::f64::consts::TAU / n as f64).sin_cos())
+                    .map(|(s, c)| [c, s])
+                    .collect(),
+            );
+        }
+        for side in [3, 4, 7, 12] {
+            sets.push(
+                (0..side * side)
+                    .map(|i| [(i % side) as f64, (i / side) as f64])
+                    .collect(),
+            );
+        }
+        for name in ["rose", "two-blobs", "spiral", "star"] {
+            let shape = crate::synth::shapes::shape(name).unwrap();
+            for n in [40, 300, 2000] {
+                let s = crate::synth::sample::sample_curves(
+                    &shape,
+                    &crate::synth::sample::CurveSampling::count(n).seed(3),
+                )
+                .unwrap();
+                sets.push(s.points);
+            }
+        }
+        for (k, points) in sets.iter().enumerate() {
+            let t = Triangulation::new(points).unwrap();
+            if t.is_collinear() {
+                continue;
+            }
+            let centers = local::centers(&t);
+            assert!(local::in_safe_range(t.points()), "set {k}");
+            let grid = local::Grid::new(BoundingBox::of(t.points()).unwrap(), &centers);
+            let cx = local::Context {
+                t: &t,
+                centers: &centers,
+                grid: &grid,
+            };
+            let local = local::crust_edges(&cx)
+                .map(CurveReconstruction::from_edges)
+                .unwrap_or_else(|| panic!("set {k} ({} points) left undecided", points.len()));
+            let vertices: Vec<Point> = t.triangle_ids().map(|tri| centers[tri.index()]).collect();
+            let full = with_vertices(&t, &vertices).unwrap();
+            assert_eq!(local.edges, full.edges, "set {k} ({} points)", points.len());
         }
     }
 }
