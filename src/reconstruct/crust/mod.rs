@@ -120,16 +120,20 @@ pub struct CrustReport {
 /// See [`crust_report`] for the account of the Voronoi vertices.
 ///
 /// # Errors
-/// [`CrustError::Triangulation`] when S and V together are more than
-/// [`MAX_POINTS`](crate::delaunay::MAX_POINTS) points.
+/// [`CrustError::Triangulation`] when the second triangulation is needed and S and V
+/// together are more than [`MAX_POINTS`](crate::delaunay::MAX_POINTS) points.
 ///
 /// # Algorithm
 /// Amenta, Bern & Eppstein, *The crust and the β-skeleton: combinatorial curve
 /// reconstruction* (Graphical Models and Image Processing 60, 1998): for an ε-sample of
 /// smooth closed curves with ε < 0.252 the crust contains exactly the edges between samples
-/// adjacent along a curve. V is [`Triangulation::voronoi`]'s circumcenters; the second
-/// triangulation is exact like the first, so the only floating-point step is the
-/// circumcenters themselves.
+/// adjacent along a curve. V is [`Triangulation::voronoi`]'s circumcenters. Each edge of
+/// the samples' triangulation is decided on its own, exactly, as DT(S ∪ V) would decide it
+/// (the module `local`: a left and a right point of S ∪ V that block every circle through
+/// its ends reject it, a circle through its ends shown empty by a uniform grid of V keeps
+/// it); only inputs beyond 2^±400 and edges whose circle covers too much of the grid take
+/// the second triangulation of S ∪ V. Both are exact, so the only floating-point step is
+/// the circumcenters themselves.
 ///
 /// Degeneracies, decided as follows:
 /// - every point of the second triangulation carries its role (sample or Voronoi
@@ -153,9 +157,11 @@ pub struct CrustReport {
 /// - collinear input has no Voronoi vertex: the crust is the chain of the points.
 ///
 /// # Complexity
-/// One Delaunay triangulation of about 3n points (n samples, up to 2n Voronoi vertices),
-/// O(n log n) expected: 3 to 5 times the triangulation of the samples, at 10⁵ and 10⁶
-/// samples of the catalogue's curves, the circle included (`examples/crust_bench.rs`).
+/// The circumcenters, a grid of them and a few predicates per edge: 0.6 to 1.5 times the
+/// triangulation of the samples at 10⁵ samples of the catalogue's curves, 2.7 at 10⁶
+/// (`examples/crust_bench.rs`, one loaded run). Where the fallback runs, one Delaunay
+/// triangulation of about 3n points (n samples, up to 2n Voronoi vertices), O(n log n)
+/// expected: 3 to 5 times (the circle at 10⁶, whose Voronoi vertices all crowd one cell).
 ///
 /// # Example
 /// ```
