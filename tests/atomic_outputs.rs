@@ -111,7 +111,7 @@ fn a_kill_while_writing_leaves_the_previous_file() {
     let previous = b"{\"previous\": true}\n";
     std::fs::write(dir.join("out.json"), previous).unwrap();
     for wait_bytes in [1, size / 2, size - size / 8] {
-        let caught = (0..8).any(|_| {
+        let caught = (0..24).any(|_| {
             let mut child = spawn(&dir, "p.txt", "out.json");
             let pid = child.id();
             let killed = loop {
