@@ -61,18 +61,20 @@ fn temporary_size(dir: &Path, output: &str) -> Option<u64> {
     })
 }
 
-/// Sends `signal` (`STOP`, `CONT`) to process `pid`.
-fn signal(name: &str, pid: u32) {
-    // Fails only once the process has ended, which the caller sees by itself.
-    let _ = Command::new("kill")
-        .args([format!("-{name}"), pid.to_string()])
-        .stderr(Stdio::null())
-        .status();
+/// Sends `signal` (`SIGSTOP`, `SIGCONT`) to process `pid`.
+#[cfg(target_os = "linux")]
+fn signal(signal: libc::c_int, pid: u32) {
+    // SAFETY: kill(2) takes no pointers; it fails only once the process has ended, which
+    // the caller sees by itself.
+    unsafe {
+        libc::kill(pid as libc::pid_t, signal);
+    }
 }
 
 /// Stops process `pid` and waits until it is stopped: `false` when it has ended instead.
+#[cfg(target_os = "linux")]
 fn stop(pid: u32) -> bool {
-    signal("STOP", pid);
+    signal(libc::SIGSTOP, pid);
     loop {
         let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else {
             return false;
@@ -95,7 +97,7 @@ fn stop(pid: u32) -> bool {
 /// its temporary file holds that much, so the kill lands while the output is being written
 /// (not after it was renamed into place). Each time the previous file is still there, byte
 /// for byte, and no file at the output's path is partial. Every moment must be caught (a
-/// run may slip past one between two stops: up to eight runs each).
+/// run may slip past one between two stops: up to 24 runs each).
 /// The killed process cannot remove its temporary file (a hidden `.out.json.PID-N.tmp`
 /// beside the output); it is never at the output's path, and a later run does not read it.
 #[cfg(target_os = "linux")]
@@ -122,7 +124,7 @@ fn a_kill_while_writing_leaves_the_previous_file() {
                     child.kill().unwrap();
                     break true;
                 }
-                signal("CONT", pid);
+                signal(libc::SIGCONT, pid);
                 std::thread::sleep(Duration::from_micros(300));
             };
             let _ = child.wait();
