@@ -157,11 +157,11 @@ pub struct CrustReport {
 /// - collinear input has no Voronoi vertex: the crust is the chain of the points.
 ///
 /// # Complexity
-/// The circumcenters, a grid of them and a few predicates per edge: 0.6 to 1.5 times the
-/// triangulation of the samples at 10⁵ samples of the catalogue's curves, 2.7 at 10⁶
-/// (`examples/crust_bench.rs`, one loaded run). Where the fallback runs, one Delaunay
-/// triangulation of about 3n points (n samples, up to 2n Voronoi vertices), O(n log n)
-/// expected: 3 to 5 times (the circle at 10⁶, whose Voronoi vertices all crowd one cell).
+/// The circumcenters, a grid of them and a few predicates per edge: 0.6 to 1.0 times the
+/// triangulation of the samples at 10⁵ samples of the catalogue's curves, 1.5 to 2.4 at
+/// 10⁶ (`examples/crust_bench.rs`). Where the fallback runs, one Delaunay triangulation of
+/// about 3n points (n samples, up to 2n Voronoi vertices), O(n log n) expected: 3 to 5
+/// times.
 ///
 /// # Example
 /// ```
