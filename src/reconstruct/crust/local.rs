@@ -69,9 +69,24 @@ pub(super) fn centers(t: &Triangulation) -> Vec<Point> {
     centers
 }
 
+/// The crust's edges of `t` (not collinear) decided edge by edge, given the circumcenters of
+/// its triangles by triangle index; `None` where that cannot be done (coordinates beyond
+/// 2^±400, or an edge whose circle covers too much of the grid).
+pub(super) fn decide(t: &Triangulation, centers: &[Point]) -> Option<Vec<[VertexId; 2]>> {
+    if !in_safe_range(t.points()) {
+        return None;
+    }
+    let grid = Grid::new(BoundingBox::of(t.points())?, centers);
+    crust_edges(&Context {
+        t,
+        centers,
+        grid: &grid,
+    })
+}
+
 /// Whether every coordinate is zero or within 2^±400 in magnitude, so that the circles'
 /// boxes and the grid are exact enough.
-pub(super) fn in_safe_range(points: &[Point]) -> bool {
+fn in_safe_range(points: &[Point]) -> bool {
     points
         .iter()
         .flatten()
@@ -81,7 +96,7 @@ pub(super) fn in_safe_range(points: &[Point]) -> bool {
 /// The finite Voronoi vertices in a uniform grid over the samples' box grown by one and a
 /// half times its size on every side, about one per cell (those outside it apart: the
 /// centers of the hull's slivers, few but far).
-pub(super) struct Grid {
+struct Grid {
     low: Point,
     cell: f64,
     columns: usize,
@@ -95,7 +110,7 @@ pub(super) struct Grid {
 impl Grid {
     /// The grid of the finite `centers` around `samples`, the samples' box (of positive
     /// width and height).
-    pub(super) fn new(samples: BoundingBox, centers: &[Point]) -> Grid {
+    fn new(samples: BoundingBox, centers: &[Point]) -> Grid {
         let [sw, sh] = samples.size();
         let bbox = BoundingBox {
             min: [samples.min[0] - 1.5 * sw, samples.min[1] - 1.5 * sh],
@@ -205,15 +220,15 @@ impl Grid {
 
 /// What an edge is decided from: the triangulation of the samples, the circumcenters of its
 /// triangles (by triangle index) and their grid.
-pub(super) struct Context<'a> {
-    pub(super) t: &'a Triangulation,
-    pub(super) centers: &'a [Point],
-    pub(super) grid: &'a Grid,
+struct Context<'a> {
+    t: &'a Triangulation,
+    centers: &'a [Point],
+    grid: &'a Grid,
 }
 
 /// The crust's edges of `cx.t` (not collinear); `None` when some edge could not be decided
 /// locally.
-pub(super) fn crust_edges(cx: &Context<'_>) -> Option<Vec<[VertexId; 2]>> {
+fn crust_edges(cx: &Context<'_>) -> Option<Vec<[VertexId; 2]>> {
     let t = cx.t;
     let parts = parallel::map_ranges(cx.centers.len(), RANGE, |range| {
         let mut kept = Vec::new();

@@ -8,7 +8,7 @@ mod local;
 
 use super::boundary::{Curves, curves};
 use crate::delaunay::{Triangulation, TriangulationError, VertexId};
-use crate::geometry::{BoundingBox, Point, lexicographic};
+use crate::geometry::{Point, lexicographic};
 use crate::parallel;
 
 /// A curve reconstruction: the chosen Delaunay edges and the curves they form.
@@ -182,24 +182,27 @@ pub struct CrustReport {
 /// # }
 /// ```
 pub fn crust(t: &Triangulation) -> Result<CurveReconstruction, CrustError> {
+    reconstruct(t).map(|(reconstruction, _)| reconstruction)
+}
+
+/// The crust and the circumcenters it was computed from, by triangle index (not finite
+/// for ghost triangles; none for collinear input).
+fn reconstruct(t: &Triangulation) -> Result<(CurveReconstruction, Vec<Point>), CrustError> {
     if t.is_collinear() {
-        return Ok(CurveReconstruction::from_edges(t.edges().collect()));
+        return Ok((
+            CurveReconstruction::from_edges(t.edges().collect()),
+            Vec::new(),
+        ));
     }
     let centers = local::centers(t);
-    let bbox = BoundingBox::of(t.points());
-    if let Some(bbox) = bbox.filter(|_| local::in_safe_range(t.points())) {
-        let grid = local::Grid::new(bbox, &centers);
-        let cx = local::Context {
-            t,
-            centers: &centers,
-            grid: &grid,
-        };
-        if let Some(edges) = local::crust_edges(&cx) {
-            return Ok(CurveReconstruction::from_edges(edges));
+    let reconstruction = match local::decide(t, &centers) {
+        Some(edges) => CurveReconstruction::from_edges(edges),
+        None => {
+            let vertices: Vec<Point> = t.triangle_ids().map(|tri| centers[tri.index()]).collect();
+            with_vertices(t, &vertices)?
         }
-    }
-    let vertices: Vec<Point> = t.triangle_ids().map(|tri| centers[tri.index()]).collect();
-    with_vertices(t, &vertices)
+    };
+    Ok((reconstruction, centers))
 }
 
 /// The crust, with an account of the Voronoi vertices: how many there were, how many
@@ -225,22 +228,15 @@ pub fn crust(t: &Triangulation) -> Result<CurveReconstruction, CrustError> {
 /// # }
 /// ```
 pub fn crust_report(t: &Triangulation) -> Result<CrustReport, CrustError> {
-    let reconstruction = crust(t)?;
-    if t.is_collinear() {
-        return Ok(CrustReport {
-            reconstruction,
-            ..CrustReport::default()
-        });
-    }
-    let voronoi = t.voronoi();
-    let (finite, unrepresentable): (Vec<Point>, Vec<Point>) = voronoi
-        .vertices()
-        .iter()
-        .partition(|v| v.iter().all(|c| c.is_finite()));
+    let (reconstruction, centers) = reconstruct(t)?;
+    let vertices = t.triangle_ids().map(|tri| centers[tri.index()]);
+    let (finite, unrepresentable): (Vec<Point>, Vec<Point>) =
+        vertices.partition(|v| v.iter().all(|c| c.is_finite()));
+    let voronoi_vertices = finite.len() + unrepresentable.len();
     let (on_samples, coincident) = coincidences(t, finite);
     Ok(CrustReport {
         reconstruction,
-        voronoi_vertices: voronoi.vertices().len(),
+        voronoi_vertices,
         on_samples,
         coincident,
         unrepresentable: unrepresentable.len(),
@@ -430,14 +426,7 @@ mod tests {
                 continue;
             }
             let centers = local::centers(&t);
-            assert!(local::in_safe_range(t.points()), "set {k}");
-            let grid = local::Grid::new(BoundingBox::of(t.points()).unwrap(), &centers);
-            let cx = local::Context {
-                t: &t,
-                centers: &centers,
-                grid: &grid,
-            };
-            let local = local::crust_edges(&cx)
+            let local = local::decide(&t, &centers)
                 .map(CurveReconstruction::from_edges)
                 .unwrap_or_else(|| panic!("set {k} ({} points) left undecided", points.len()));
             let vertices: Vec<Point> = t.triangle_ids().map(|tri| centers[tri.index()]).collect();
