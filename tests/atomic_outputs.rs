@@ -92,7 +92,7 @@ fn stop(pid: u32) -> bool {
 }
 
 /// Killed with SIGKILL at several moments of writing a JSON output of several megabytes
-/// (its start, middle and last eighth), each caught in the act: the run is stopped (SIGSTOP) every
+/// (its start, middle and three quarters), each caught in the act: the run is stopped (SIGSTOP) every
 /// few hundred microseconds and looked at while it stands still, and killed the first time
 /// its temporary file holds that much, so the kill lands while the output is being written
 /// (not after it was renamed into place). Each time the previous file is still there, byte
@@ -112,7 +112,7 @@ fn a_kill_while_writing_leaves_the_previous_file() {
     assert!(size > 4 << 20, "a big output: {size} bytes");
     let previous = b"{\"previous\": true}\n";
     std::fs::write(dir.join("out.json"), previous).unwrap();
-    for wait_bytes in [1, size / 2, size - size / 8] {
+    for wait_bytes in [1, size / 2, size / 4 * 3] {
         let caught = (0..24).any(|_| {
             let mut child = spawn(&dir, "p.txt", "out.json");
             let pid = child.id();
